@@ -120,73 +120,92 @@ def _profile(t, c):
 
 
 @njit(cache=True, inline="always")
-def _deriv(s, t, c, mmr, contact, cover, engaged, sgn, veh, f):
-    """Right-hand side of the frozen-mode ODE (docs/physics.md) into ``f``."""
+def _rates(ys, vs, yu, vu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh):
+    """Right-hand side of the frozen-mode ODE (docs/physics.md) as a tuple in ``S_*`` order.
+
+    Scalars in, a tuple out: numba keeps them in registers (arrays that may alias cost a
+    store and reload per term, five times slower).
+    """
     f_tc = 0.0
+    dys = 0.0
+    dvs = 0.0
+    dyu = 0.0
+    dvu = 0.0
     if veh:
         if contact == COVER:
-            f_t = c[P_KU] * (c[P_D0] + _profile(t, c) - s[S_XB] - s[S_YU])
+            f_t = c[P_KU] * (c[P_D0] + _profile(t, c) - xb - yu)
             f_tc = f_t
         elif contact == FLUSH:
-            f_t = c[P_KU] * (c[P_D0] - s[S_YU])
-            f_tc = _flush_force(s, c, mmr, engaged)
+            f_t = c[P_KU] * (c[P_D0] - yu)
+            f_tc = _flush_force_x(xb, vb, c, mmr, engaged)
         elif contact == ROAD:
-            f_t = c[P_KU] * (c[P_D0] - s[S_YU])
+            f_t = c[P_KU] * (c[P_D0] - yu)
         else:
             f_t = 0.0
-        fs = c[P_KS] * (s[S_YS] - s[S_YU]) + c[P_CS] * (s[S_VS] - s[S_VU])
-        f[S_YS] = s[S_VS]
-        f[S_VS] = -fs * c[P_IMS]
-        f[S_YU] = s[S_VU]
-        f[S_VU] = (fs + f_t) * c[P_IMU] - c[P_GU]
-    else:
-        f[S_YS] = 0.0
-        f[S_VS] = 0.0
-        f[S_YU] = 0.0
-        f[S_VU] = 0.0
-    vb = s[S_VB]
-    w = s[S_W]
+        fs = c[P_KS] * (ys - yu) + c[P_CS] * (vs - vu)
+        dys = vs
+        dvs = -fs * c[P_IMS]
+        dyu = vu
+        dvu = (fs + f_t) * c[P_IMU] - c[P_GU]
     if cover != FREE:
-        f[S_XB] = 0.0
-        f[S_VB] = 0.0
-        f[S_W] = -c[P_CBME] * w if mmr else 0.0
+        dxb = 0.0
+        dvb = 0.0
+        dw = -c[P_CBME] * w if mmr else 0.0
     elif veh and contact == FLUSH:
-        f[S_XB] = vb       # moves with the (piecewise linear) profile
-        f[S_VB] = 0.0
-        f[S_W] = -c[P_CBME] * w if (mmr and not engaged) else 0.0
+        dxb = vb       # moves with the (piecewise linear) profile
+        dvb = 0.0
+        dw = -c[P_CBME] * w if (mmr and not engaged) else 0.0
     else:
-        f_net = f_tc - c[P_FP] - c[P_KB] * s[S_XB]
-        f[S_XB] = vb
+        f_net = f_tc - c[P_FP] - c[P_KB] * xb
+        dxb = vb
         if mmr and not engaged:
-            f[S_VB] = f_net * c[P_IMB]
-            f[S_W] = -c[P_CBME] * w
+            dvb = f_net * c[P_IMB]
+            dw = -c[P_CBME] * w
         else:
-            ab = (f_net - c[P_CB] * vb) * c[P_IMBE]
-            f[S_VB] = ab
-            f[S_W] = sgn * ab if mmr else 0.0
+            dvb = (f_net - c[P_CB] * vb) * c[P_IMBE]
+            dw = sgn * dvb if mmr else 0.0
     g2 = w * w if mmr else vb * vb
-    f[S_EE] = c[P_CE] * g2
-    f[S_EM] = c[P_CM] * g2
-    f[S_WT] = f_tc * vb
+    return (dys, dvs, dyu, dvu, dxb, dvb, dw, c[P_CE] * g2, c[P_CM] * g2, f_tc * vb)
+
+
+@njit(cache=True, inline="always")
+def _deriv(s, t, c, mmr, contact, cover, engaged, sgn, veh, f):
+    """Right-hand side of the frozen-mode ODE at state ``s`` into ``f``."""
+    r = _rates(s[S_YS], s[S_VS], s[S_YU], s[S_VU], s[S_XB], s[S_VB], s[S_W], t, c, mmr, contact, cover, engaged,
+               sgn, veh)
+    for i in range(N_STATE):
+        f[i] = r[i]
+
+
+@njit(cache=True, inline="always")
+def _flush_force_x(xb, vb, c, mmr, engaged):
+    """Force [N] the tire puts on a FLUSH cover to keep it level with the road (the road takes the rest)."""
+    damping = c[P_CB] if (engaged or not mmr) else 0.0
+    return c[P_FP] + c[P_KB] * xb + damping * vb
 
 
 @njit(cache=True, inline="always")
 def _flush_force(s, c, mmr, engaged):
-    """Force [N] the tire puts on a FLUSH cover to keep it level with the road (the road takes the rest)."""
-    damping = c[P_CB] if (engaged or not mmr) else 0.0
-    return c[P_FP] + c[P_KB] * s[S_XB] + damping * s[S_VB]
+    """:func:`_flush_force_x` at state ``s``."""
+    return _flush_force_x(s[S_XB], s[S_VB], c, mmr, engaged)
 
 
 @njit(cache=True, inline="always")
-def _cover_force(s, t, c, contact, veh, mmr, engaged):
+def _cover_force_x(yu, xb, vb, t, c, contact, veh, mmr, engaged):
     """Tire force on the cover [N] in the given contact mode (unclamped, for events)."""
     if not veh:
         return 0.0
     if contact == FLUSH:
-        return _flush_force(s, c, mmr, engaged)
+        return _flush_force_x(xb, vb, c, mmr, engaged)
     if contact != COVER:
         return 0.0
-    return c[P_KU] * (c[P_D0] + _profile(t, c) - s[S_XB] - s[S_YU])
+    return c[P_KU] * (c[P_D0] + _profile(t, c) - xb - yu)
+
+
+@njit(cache=True, inline="always")
+def _cover_force(s, t, c, contact, veh, mmr, engaged):
+    """:func:`_cover_force_x` at state ``s``."""
+    return _cover_force_x(s[S_YU], s[S_XB], s[S_VB], t, c, contact, veh, mmr, engaged)
 
 
 @njit(cache=True, inline="always")
@@ -202,61 +221,72 @@ def _profile_rate(t, c):
 
 
 @njit(cache=True, inline="always")
-def _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, g):
-    """Event functions; an event fires when one goes from > 0 to <= 0 within a step."""
-    for k in range(N_EVENTS):
-        g[k] = 1.0
+def _events_x(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh):
+    """Event functions (a tuple of N_EVENTS); an event fires when one goes from > 0 to <= 0 within a step."""
+    g0 = 1.0
+    g1 = 1.0
+    g2 = 1.0
+    g3 = 1.0
+    g4 = 1.0
+    g5 = 1.0
     d0 = c[P_D0]
     if veh:
-        z_c = _profile(t, c) - s[S_XB]
+        z_c = _profile(t, c) - xb
         if contact == COVER:
-            g[0] = d0 + z_c - s[S_YU]          # tire lifts off the cover
-            g[1] = z_c + EPS_X_M               # cover surface sinks below the road (level: still on it)
+            g0 = d0 + z_c - yu                 # tire lifts off the cover
+            g1 = z_c + EPS_X_M                 # cover surface sinks below the road (level: still on it)
         elif contact == ROAD:
-            g[0] = d0 - s[S_YU]                # tire lifts off the road
-            g[1] = -z_c                        # cover surface rises above the road
+            g0 = d0 - yu                       # tire lifts off the road
+            g1 = -z_c                          # cover surface rises above the road
         elif contact == FLUSH:
-            g[0] = d0 - s[S_YU]                # tire lifts off
-            need = _flush_force(s, c, mmr, engaged)
-            g[1] = need                        # the springs alone would lift the cover: road
-            g[5] = c[P_KU] * (d0 - s[S_YU]) - need  # the tire cannot hold it flush: cover
+            g0 = d0 - yu                       # tire lifts off
+            need = _flush_force_x(xb, vb, c, mmr, engaged)
+            g1 = need                          # the springs alone would lift the cover: road
+            g5 = c[P_KU] * (d0 - yu) - need    # the tire cannot hold it flush: cover
         else:
-            g[0] = -(d0 + max(z_c, 0.0) - s[S_YU])  # tire lands
-    f_tc = _cover_force(s, t, c, contact, veh, mmr, engaged)
+            g0 = -(d0 + max(z_c, 0.0) - yu)    # tire lands
+    f_tc = _cover_force_x(yu, xb, vb, t, c, contact, veh, mmr, engaged)
     if cover == FREE:
-        g[2] = s[S_XB]                         # reaches the upper stop
-        g[3] = c[P_X] - s[S_XB]                # reaches the lower stop
+        g2 = xb                                # reaches the upper stop
+        g3 = c[P_X] - xb                       # reaches the lower stop
         if mmr:
             if engaged:
                 if not (veh and contact == FLUSH):   # flush, the clutch only drives: it never slips
-                    f_net = f_tc - c[P_FP] - c[P_KB] * s[S_XB]
+                    f_net = f_tc - c[P_FP] - c[P_KB] * xb
                     # the locked side sgn: a cover reversing inside a step must not look driven
-                    g[4] = c[P_ME] * sgn * f_net + c[P_MB] * c[P_CB] * s[S_W]   # clutch force x (Mb + Me)
+                    g4 = c[P_ME] * sgn * f_net + c[P_MB] * c[P_CB] * w   # clutch force x (Mb + Me)
             else:
-                g[4] = s[S_W] - abs(s[S_VB])   # cover catches up with the generator
+                g4 = w - abs(vb)               # cover catches up with the generator
     elif cover == HELD_TOP:
-        g[2] = c[P_FP] - f_tc                  # tire force overcomes the preload
+        g2 = c[P_FP] - f_tc                    # tire force overcomes the preload
     else:
-        g[3] = f_tc - c[P_FP] - c[P_KB] * c[P_X]  # springs overcome the tire force
+        g3 = f_tc - c[P_FP] - c[P_KB] * c[P_X]  # springs overcome the tire force
+    return (g0, g1, g2, g3, g4, g5)
 
 
 @njit(cache=True, inline="always")
-def _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, k2, k3, k4, tmp, out):
+def _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, g):
+    """Event functions at state ``s`` into ``g``."""
+    r = _events_x(s[S_YU], s[S_XB], s[S_VB], s[S_W], t, c, mmr, contact, cover, engaged, sgn, veh)
+    for k in range(N_EVENTS):
+        g[k] = r[k]
+
+
+@njit(cache=True, inline="always")
+def _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, out):
     """One classical RK4 step of size h from (s, t) with first stage f0 given; result in out."""
-    n = N_STATE
     hh = 0.5 * h
-    for i in range(n):
-        tmp[i] = s[i] + hh * f0[i]
-    _deriv(tmp, t + hh, c, mmr, contact, cover, engaged, sgn, veh, k2)
-    for i in range(n):
-        tmp[i] = s[i] + hh * k2[i]
-    _deriv(tmp, t + hh, c, mmr, contact, cover, engaged, sgn, veh, k3)
-    for i in range(n):
-        tmp[i] = s[i] + h * k3[i]
-    _deriv(tmp, t + h, c, mmr, contact, cover, engaged, sgn, veh, k4)
+    x0, x1, x2, x3, x4, x5, x6 = s[S_YS], s[S_VS], s[S_YU], s[S_VU], s[S_XB], s[S_VB], s[S_W]
+    k1 = (f0[0], f0[1], f0[2], f0[3], f0[4], f0[5], f0[6], f0[7], f0[8], f0[9])
+    k2 = _rates(x0 + hh * k1[0], x1 + hh * k1[1], x2 + hh * k1[2], x3 + hh * k1[3], x4 + hh * k1[4],
+                x5 + hh * k1[5], x6 + hh * k1[6], t + hh, c, mmr, contact, cover, engaged, sgn, veh)
+    k3 = _rates(x0 + hh * k2[0], x1 + hh * k2[1], x2 + hh * k2[2], x3 + hh * k2[3], x4 + hh * k2[4],
+                x5 + hh * k2[5], x6 + hh * k2[6], t + hh, c, mmr, contact, cover, engaged, sgn, veh)
+    k4 = _rates(x0 + h * k3[0], x1 + h * k3[1], x2 + h * k3[2], x3 + h * k3[3], x4 + h * k3[4],
+                x5 + h * k3[5], x6 + h * k3[6], t + h, c, mmr, contact, cover, engaged, sgn, veh)
     h6 = h / 6.0
-    for i in range(n):
-        out[i] = s[i] + h6 * (f0[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+    for i in range(N_STATE):
+        out[i] = s[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
 
 
 @njit(cache=True, inline="always")
@@ -273,14 +303,14 @@ def _hermite(s0, f0, s1, f1, h, theta, i):
 
 @njit(cache=True, inline="always")
 def _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, tmp, g):
-    """Event function k on the step's cubic Hermite interpolant at fraction x."""
+    """Event function k on the step's cubic Hermite interpolant at fraction x (``g`` gets all of them)."""
     # the event functions read only these components
-    tmp[S_YU] = _hermite(s0, f0, s1, f1, h, x, S_YU)
-    tmp[S_XB] = _hermite(s0, f0, s1, f1, h, x, S_XB)
-    tmp[S_VB] = _hermite(s0, f0, s1, f1, h, x, S_VB)
-    tmp[S_W] = _hermite(s0, f0, s1, f1, h, x, S_W)
-    _events(tmp, t + x * h, c, mmr, contact, cover, engaged, sgn, veh, g)
-    return g[k]
+    r = _events_x(_hermite(s0, f0, s1, f1, h, x, S_YU), _hermite(s0, f0, s1, f1, h, x, S_XB),
+                  _hermite(s0, f0, s1, f1, h, x, S_VB), _hermite(s0, f0, s1, f1, h, x, S_W), t + x * h, c, mmr,
+                  contact, cover, engaged, sgn, veh)
+    for j in range(N_EVENTS):
+        g[j] = r[j]
+    return r[k]
 
 
 @njit(cache=True)
@@ -483,9 +513,6 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
     f0 = w[1]
     f1 = w[2]
     s1 = w[3]
-    k2 = w[4]
-    k3 = w[5]
-    k4 = w[6]
     tmp = w[7]
     g0 = w[8]
     g1 = w[9]
@@ -605,7 +632,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             h = t_stop - t
         else:
             corner = False
-        _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, k2, k3, k4, tmp, s1)
+        _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, s1)
         _deriv(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, f1)
         _events(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, g1)
         first = -1
@@ -645,7 +672,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             continue
         # redo the step exactly up to the event, then switch the mode
         he = theta_min * h
-        _rk4(s, f0, t, he, c, mmr, contact, cover, engaged, sgn, veh, k2, k3, k4, tmp, s1)
+        _rk4(s, f0, t, he, c, mmr, contact, cover, engaged, sgn, veh, s1)
         # the power just before the switch (an impact stops a rigid generator dead)
         _deriv(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, f1)
         p_in = max(_peak_inside(s, f0, s1, f1, he, mmr, ce),
