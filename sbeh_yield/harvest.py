@@ -41,21 +41,17 @@ def _axle_params(axles: pd.DataFrame, source: str) -> np.ndarray:
         from .vehicles import load_axle_model
 
         load = _finite_column(axles, "axle_load_kg", source, positive=True)
-        params = np.empty((len(axles), kernel.N_AXLE))
         codes, names = pd.factorize(axles["axle_model"])
-        for k, name in enumerate(names):
-            m = load_axle_model(str(name))
-            rows = codes == k
-            sprung = load[rows] - m.unsprung_mass_kg
-            if np.any(sprung <= 0):
-                bad = float(load[rows][sprung <= 0][0])
-                raise InputError(f"axle load {bad:g} kg is not above the unsprung mass {m.unsprung_mass_kg:g} kg "
-                                 f"of axle model {name!r}", file=source, field="axle_load_kg")
-            params[rows, kernel.A_MS] = sprung
-            params[rows, kernel.A_MU] = m.unsprung_mass_kg
-            params[rows, kernel.A_KS] = m.suspension_stiffness_n_per_m
-            params[rows, kernel.A_CS] = m.suspension_damping_ns_per_m
-            params[rows, kernel.A_KU] = m.tire_stiffness_n_per_m
+        models = [load_axle_model(str(name)) for name in names]
+        table = np.array([[0.0, m.unsprung_mass_kg, m.suspension_stiffness_n_per_m,
+                           m.suspension_damping_ns_per_m, m.tire_stiffness_n_per_m] for m in models])
+        params = table[codes]
+        params[:, kernel.A_MS] = load - params[:, kernel.A_MU]
+        bad = params[:, kernel.A_MS] <= 0
+        if bad.any():
+            row = int(np.argmax(bad))
+            raise InputError(f"axle load {load[row]:g} kg is not above the unsprung mass {params[row, kernel.A_MU]:g} kg "
+                             f"of axle model {names[codes[row]]!r}", file=source, field="axle_load_kg")
         return params
     for j, col in enumerate(AXLE_PARAM_COLUMNS):
         _check_values(params[:, j], col, source, positive=True)
@@ -149,7 +145,7 @@ def harvest(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | None =
         designs = load_design("paper-prototype")
     keys = _unit_keys(axles, unit_columns)
     if len(axles) == 0:
-        return _with_results(axles, np.zeros((0, kernel.N_OUT)))
+        return _with_results(axles, np.zeros((kernel.N_OUT, 0)))
     time_s = _finite_column(axles, "time_s", source)
     speed = _finite_column(axles, "speed_mps", source)
     if np.any(speed < 0):
@@ -168,13 +164,13 @@ def harvest(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | None =
                                          np.full(len(counts), drive == "mmr"), np.ascontiguousarray(time_s[order]),
                                          np.ascontiguousarray(speed[order]), np.ascontiguousarray(params[order]),
                                          float(step_per_omega))
-    out = np.empty_like(out_sorted)
-    out[order] = out_sorted
-    return _with_results(axles, out)
+    return _with_results(axles, kernel.unsort_columns(out_sorted, order))
 
 
-def _with_results(axles: pd.DataFrame, out: np.ndarray) -> pd.DataFrame:
-    res = pd.DataFrame(out, columns=list(kernel.OUTPUT_NAMES), index=axles.index)
+def _with_results(axles: pd.DataFrame, columns: np.ndarray) -> pd.DataFrame:
+    """``axles`` plus the result columns (``columns`` is float64[N_OUT, n_axles])."""
+    # pandas keeps a float block as (columns, rows): the transposed view is taken without a copy
+    res = pd.DataFrame(columns.T, columns=list(kernel.OUTPUT_NAMES), index=axles.index, copy=False)
     res["bottomed_out"] = res["bottomed_out"] > 0.5
     return pd.concat([axles, res], axis=1)
 

@@ -812,6 +812,19 @@ def simulate_streams(offsets, design_params, mmr, arrival_s, speed_mps, axle_par
     return out
 
 
+@njit(cache=True, parallel=True)
+def unsort_columns(out_sorted, order):
+    """Results back in input order, one contiguous column per output: ``columns[j, order[i]] =
+    out_sorted[i, j]`` (float64[N_OUT, n])."""
+    n = order.shape[0]
+    columns = np.empty((out_sorted.shape[1], n))
+    for i in prange(n):
+        r = order[i]
+        for j in range(out_sorted.shape[1]):
+            columns[j, r] = out_sorted[i, j]
+    return columns
+
+
 @njit(cache=True)
 def trace_stream(design_params, mmr, arrival_s, speed_mps, axle_params, step_per_omega, capacity):
     """One bump's stream with a time trace of every accepted step (for plots and checks).

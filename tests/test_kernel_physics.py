@@ -339,6 +339,10 @@ HARD_CASES = {
                       [(0.0, 0.5, axle(806.0, 134.3, 129592.6, 8919.35, 552523.0)),
                        (1 / 3, 1.8202, axle(7992.8, 1124.3, 1158772.8, 106090.9, 2317545.6)),
                        (2.0133, 1.2190, axle(2717.7, 905.9, 199634.0, 8190.7, 694441.5))]),
+    # a fast light axle on a light preloaded cover: tiny energy flows (29 mJ of tire work), where
+    # the RK4 error of the energy terms is largest relative to the work (ledger 0.50 %, as h^4)
+    "light-fast-axle": (_light_cover(D_FP=3795.0, D_ME=102.0, D_L1=0.0625, D_L2=0.5), "mmr",
+                        [(0.0, 5.0, axle(120.0, 13.33, 4737.0, 754.0, 113698.0))]),
     # stroke = height: the bottomed cover is flush with the road on its top (grazing contact)
     "stroke-equals-height": (np.array([130.935686, 65484.8149, 4390.16703, 0.0418445691, 2917.39475, 2471.79179,
                                        2739.78441, 0.266118661, 0.286638205, 0.0418445691, 0.695357993]), "rigid",
@@ -357,6 +361,8 @@ def test_kernel_matches_reference_on_hard_cases(name):
     for i, (k, r) in enumerate(zip(rows, refs)):
         assert abs(ledger_residual(r)) < 1e-6 * (abs(r["tire_work_j"]) + r["stored_start_j"] + 1.0)
         assert k["energy_j"] == pytest.approx(r["energy_j"], rel=0.01), (name, i, k["energy_j"], r["energy_j"])
+        # the kernel's own ledger: within 1 % of the work here (0.5 % on the grid of ordinary cases)
+        assert abs(ledger_residual(k)) <= 0.01 * (abs(k["tire_work_j"]) + k["stored_start_j"]) + 1e-9, (name, i)
 
 
 @pytest.mark.parametrize("name", [
