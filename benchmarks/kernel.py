@@ -17,6 +17,7 @@ import sys
 import time
 from pathlib import Path
 
+import numba
 import numpy as np
 import pandas as pd
 
@@ -102,6 +103,7 @@ def main(argv=None) -> int:
     ap.add_argument("--copies", type=int, default=60, help="copies of the campus day's bump streams")
     ap.add_argument("--sample", type=int, default=30, help="vehicles checked against the reference")
     ap.add_argument("--drive", choices=hv.DRIVES, default="mmr")
+    ap.add_argument("--repeat", type=int, default=3, help="timed kernel runs (the fastest counts)")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
 
@@ -110,10 +112,20 @@ def main(argv=None) -> int:
     axles = axles[["bump_id", "lane_index", "vehicle_id", "time_s", "speed_mps", "axle_model", "axle_load_kg"]]
 
     hv.harvest(axles.head(2000), design, args.drive)  # compile (or load the cache) outside the timing
-    t0 = time.perf_counter()
-    full = hv.harvest(axles, design, args.drive)
-    kernel_s = time.perf_counter() - t0
+    kernel_s, cpu_s = np.inf, np.inf
+    for _ in range(args.repeat):  # best of N: other processes on a shared machine only slow a run down
+        t0, c0 = time.perf_counter(), time.process_time()
+        full = hv.harvest(axles, design, args.drive)
+        kernel_s = min(kernel_s, time.perf_counter() - t0)
+        cpu_s = min(cpu_s, time.process_time() - c0)
     rate = len(axles) / kernel_s
+
+    # self-convergence on real streams (state carried axle to axle): the first copy's bumps again
+    # at a 15x finer step, where the RK4 and event-location errors are ~1e-5 of this one's
+    first = axles[axles["bump_id"].str.endswith("-000")]
+    coarse = full.loc[first.index, "energy_j"].to_numpy()
+    fine = hv.harvest(first, design, args.drive, step_per_omega=0.02)["energy_j"].to_numpy()
+    rel_fine = np.abs(coarse - fine) / np.maximum(np.abs(fine), 1e-3)
 
     rng = np.random.default_rng(3)
     picked = rng.choice(axles["vehicle_id"].unique(), size=args.sample, replace=False)
@@ -132,8 +144,13 @@ def main(argv=None) -> int:
         "speedup_vs_reference": rate / ref_rate,
         "max_energy_rel_error": float(rel.max()),
         "mean_energy_rel_error": float(rel.mean()),
+        "max_energy_rel_error_vs_fine_step": float(rel_fine.max()),
+        "total_energy_rel_error_vs_fine_step": float(abs(coarse.sum() - fine.sum()) / fine.sum()),
+        "fine_step_axles": int(len(first)),
         "axles": int(len(axles)),
         "kernel_wall_s": kernel_s,
+        "axle_crossings_per_cpu_s": len(axles) / cpu_s,
+        "threads": numba.get_num_threads(),
         "reference_axles": int(len(ref)),
         "reference_vehicles_skipped": int(skipped),
         "reference_axle_crossings_per_s": ref_rate,
@@ -144,11 +161,14 @@ def main(argv=None) -> int:
     if args.json:
         print(json.dumps(result))
     else:
-        print(f"kernel:    {rate:12,.0f} axle crossings/s  ({len(axles):,} axles in {kernel_s:.2f} s, all cores)")
+        print(f"kernel:    {rate:12,.0f} axle crossings/s  ({len(axles):,} axles in {kernel_s:.2f} s, "
+              f"{numba.get_num_threads()} threads; {len(axles) / cpu_s:,.0f} per CPU second)")
         print(f"reference: {ref_rate:12,.1f} axle crossings/s  ({len(ref)} axles in {ref_s:.1f} s; "
               f"{skipped} vehicle(s) it could not finish skipped)")
         print(f"speed-up:  {rate / ref_rate:12,.0f} x")
         print(f"energy error vs reference: max {rel.max():.2%}, mean {rel.mean():.3%}")
+        print(f"energy error vs step 0.02 on {len(first):,} axles in streams: max {rel_fine.max():.2%}, "
+              f"total {abs(coarse.sum() - fine.sum()) / fine.sum():.4%}")
     return 0
 
 

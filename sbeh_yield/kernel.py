@@ -313,6 +313,36 @@ def _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, 
     return r[k]
 
 
+@njit(cache=True, inline="always")
+def _cubic_dip(g0, hd0, g1, hd1):
+    """Fraction of a step at which the cubic Hermite through ``g0``, ``g1`` with end slopes
+    ``hd0``, ``hd1`` (per step) has an interior minimum <= 0, or -1 if it has none.
+
+    An event function that is affine in the state follows this cubic along the step's
+    interpolant exactly (the profile is linear inside a step), so a grazing touch that ends
+    inside the step, invisible at its ends and middle, is found here.
+    """
+    a = 6.0 * (g0 - g1) + 3.0 * (hd0 + hd1)   # p'(x) = a x^2 + b x + c
+    b = 6.0 * (g1 - g0) - 4.0 * hd0 - 2.0 * hd1
+    cc = hd0
+    best = -1.0
+    low = 0.0
+    disc = b * b - 4.0 * a * cc
+    if disc < 0.0:
+        return -1.0
+    q = -0.5 * (b + math.copysign(math.sqrt(disc), b))
+    for r in (q / a if a != 0.0 else -1.0, cc / q if q != 0.0 else -1.0):
+        if 0.0 < r < 1.0:
+            r2 = r * r
+            r3 = r2 * r
+            val = ((2.0 * r3 - 3.0 * r2 + 1.0) * g0 + (r3 - 2.0 * r2 + r) * hd0 + (-2.0 * r3 + 3.0 * r2) * g1
+                   + (r3 - r2) * hd1)
+            if val <= low:
+                low = val
+                best = r
+    return best
+
+
 @njit(cache=True)
 def _event_root(k, g_start, g_end, b_end, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, tmp,
                 g):
@@ -469,6 +499,21 @@ def _engage(s, mb, me):
     s[S_VB] = sg * common
     s[S_W] = common
     return 0.5 * mb * me / (mb + me) * (u - w) ** 2
+
+
+@njit(cache=True)
+def _hit_stop(s, dp, mmr, engaged, lower):
+    """A free cover hits its lower (``lower``) or upper stop: inelastic, it stops there; an
+    engaged MMR generator goes on coasting at the cover's speed. Returns the loss [J]: the
+    cover's kinetic energy (and the generator's, rigid drive), plus the tiny spring energy of
+    clamping the position onto the stop. The caller holds the cover and frees the clutch."""
+    v = s[S_VB]
+    u_before = _stored(s, dp, mmr)
+    s[S_VB] = 0.0
+    s[S_XB] = dp[D_X] if lower else 0.0
+    if mmr and engaged:
+        s[S_W] = abs(v)
+    return u_before - _stored(s, dp, mmr)
 
 
 @njit(cache=True)
@@ -645,15 +690,32 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
                     theta_min = th
                     first = k
         if first < 0:
-            # an event function may dip below zero and come back inside one step: look at the middle
-            _event_at(0, 0.5, s, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, tmp, gm)
+            # an event function may dip below zero and come back inside one step (a grazing
+            # contact or stop): look at the minimum of its cubic along the step; the end slopes
+            # are differences over the step (exact for the affine event functions)
+            ga = _events_x(s[S_YU] + h * f0[S_YU], s[S_XB] + h * f0[S_XB], s[S_VB] + h * f0[S_VB],
+                           s[S_W] + h * f0[S_W], t + h, c, mmr, contact, cover, engaged, sgn, veh)
+            gb = _events_x(s1[S_YU] - h * f1[S_YU], s1[S_XB] - h * f1[S_XB], s1[S_VB] - h * f1[S_VB],
+                           s1[S_W] - h * f1[S_W], t, c, mmr, contact, cover, engaged, sgn, veh)
             for k in range(N_EVENTS):
-                if gm[k] <= 0.0 and g0[k] > 0.0:
-                    th = _event_root(k, g0[k], gm[k], 0.5, s, f0, s1, f1, t, h, c, mmr, contact, cover,
-                                     engaged, sgn, veh, tmp, gs)
-                    if th < theta_min:
-                        theta_min = th
-                        first = k
+                if g0[k] <= 0.0:
+                    continue
+                hd0 = ga[k] - g0[k]
+                hd1 = g1[k] - gb[k]
+                rise = g1[k] - g0[k]
+                # the cubic is the chord plus x (1 - x) times a bracket bounded by its end slopes' excess
+                if min(g0[k], g1[k]) > 0.25 * max(abs(hd0 - rise), abs(hd1 - rise)):
+                    continue
+                th_dip = _cubic_dip(g0[k], hd0, g1[k], hd1)
+                if th_dip > 0.0:
+                    g_dip = _event_at(k, th_dip, s, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn,
+                                      veh, tmp, gs)
+                    if g_dip <= 0.0:
+                        th = _event_root(k, g0[k], g_dip, th_dip, s, f0, s1, f1, t, h, c, mmr, contact, cover,
+                                         engaged, sgn, veh, tmp, gs)
+                        if th < theta_min:
+                            theta_min = th
+                            first = k
         if first < 0:
             p_in = _peak_inside(s, f0, s1, f1, h, mmr, ce)
             if p_in > peak_p:
@@ -672,9 +734,27 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             continue
         # redo the step exactly up to the event, then switch the mode
         he = theta_min * h
-        _rk4(s, f0, t, he, c, mmr, contact, cover, engaged, sgn, veh, s1)
+        for _ in range(4):
+            _rk4(s, f0, t, he, c, mmr, contact, cover, engaged, sgn, veh, s1)
+            _deriv(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, f1)
+            # the interpolant may order two nearly simultaneous events wrongly (a cover grazing
+            # its stop as the tire lifts off): if another event has fired by the end of the redo,
+            # it came first, so redo again to it
+            _events(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, g1)
+            again = -1
+            th_again = 2.0
+            for k in range(N_EVENTS):
+                if k != first and g0[k] > 0.0 and g1[k] <= 0.0:
+                    th = _event_root(k, g0[k], g1[k], 1.0, s, f0, s1, f1, t, he, c, mmr, contact, cover, engaged,
+                                     sgn, veh, tmp, gs)
+                    if th < th_again:
+                        th_again = th
+                        again = k
+            if again < 0:
+                break
+            first = again
+            he *= th_again
         # the power just before the switch (an impact stops a rigid generator dead)
-        _deriv(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, f1)
         p_in = max(_peak_inside(s, f0, s1, f1, he, mmr, ce),
                    ce * (s1[S_W] * s1[S_W] if mmr else s1[S_VB] * s1[S_VB]))
         if p_in > peak_p:
@@ -707,22 +787,10 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             if contact == FLUSH:
                 contact = COVER
             if cover == FREE:
-                v = s[S_VB]
-                u_before = _stored(s, dp, mmr)
-                s[S_VB] = 0.0
-                if first == 2:
-                    s[S_XB] = 0.0
-                    cover = HELD_TOP
-                else:
-                    s[S_XB] = big_x
-                    cover = HELD_BOTTOM
-                    bottomed = 1.0
-                if mmr and engaged:
-                    s[S_W] = abs(v)
+                impact += _hit_stop(s, dp, mmr, engaged, first == 3)
+                cover = HELD_BOTTOM if first == 3 else HELD_TOP
+                bottomed = max(bottomed, 1.0 if first == 3 else 0.0)
                 engaged = False
-                # the cover's kinetic energy (and the generator's, rigid drive), plus the tiny
-                # spring energy of clamping the position onto the stop
-                impact += u_before - _stored(s, dp, mmr)
             else:
                 cover = FREE
                 s[S_VB] = 0.0
@@ -733,6 +801,15 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
                 sgn = 1.0 if s[S_VB] >= 0.0 else -1.0
                 impact += _engage(s, mb, me)
                 engaged = True
+        if cover == FREE and first != 2 and first != 3:
+            # the step redone to an earlier event may end a hair past a stop that the interpolant
+            # put later (the cover grazing its stop): the cover hits that stop at the same instant
+            lower = s[S_XB] > big_x and s[S_VB] > 0.0
+            if lower or (s[S_XB] < 0.0 and s[S_VB] < 0.0):
+                impact += _hit_stop(s, dp, mmr, engaged, lower)
+                cover = HELD_BOTTOM if lower else HELD_TOP
+                bottomed = max(bottomed, 1.0 if lower else 0.0)
+                engaged = False
 
     # closed-form coasting of the generator until the next arrival (or for good)
     e_elec = s[S_EE]
