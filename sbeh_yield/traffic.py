@@ -19,17 +19,12 @@ The records are parsed incrementally while SUMO runs, so memory holds only finis
 
 from __future__ import annotations
 
+import ctypes
 import html
-import json
 import math
-import os
 import pickle
-import re
 import shutil
-import subprocess
-import sys
 import tempfile
-import threading
 import time as _time
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -38,6 +33,8 @@ from typing import Callable
 
 import numpy as np
 import pandas as pd
+import pyarrow as pa
+import pyarrow.compute as pc
 
 from . import netprep
 from .errors import InputError
@@ -48,13 +45,10 @@ CROSSING_UNITS = {"time_s": "s", "speed_mps": "m/s", "length_m": "m", "mass_kg":
                   "front_bumper_time_s": "s", "front_bumper_speed_mps": "m/s"}
 AXLE_UNITS = {"time_s": "s", "speed_mps": "m/s", "offset_m": "m", "axle_load_kg": "kg"}
 
-#: Simulated seconds between progress reports and parsing rounds.
+#: Simulated seconds between progress reports.
 CHUNK_S = 600.0
-#: Parse and build tables in a helper process on another core while SUMO steps, for periods
-#: of at least ``PARALLEL_MIN_PERIOD_S`` [s] (the helper's imports take about a second) on a
-#: machine with more than one core.
-PARALLEL_COLLECTOR = True
-PARALLEL_MIN_PERIOD_S = 4 * 3600.0
+#: New output [bytes] that makes a parsing round (about 1,800 records; the rest at the end).
+POLL_BYTES = 1 << 18
 #: Axles beyond the last record (vehicle left the network on the bump) move at least this [m/s].
 MIN_EXTRAPOLATION_SPEED_MPS = 0.1
 
@@ -146,16 +140,13 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
     t0 = _time.perf_counter()
     prepared = netprep.prepare(scenario, cache_dir)
     work = Path(tempfile.mkdtemp(prefix="sbeh-traffic-"))
-    collector = None
     try:
         out_file = work / "instant.xml"
         det_file = write_detectors(prepared.detectors, work / "detectors.add.xml", out_file,
                                    e1_file)
         args = sumo_args(scenario, prepared, seed, begin, end, (det_file,))
         netprep.sumo_home()
-        reader = InstantReader(out_file, prepared.detectors)
-        collector = _collector(work, reader, out_file, prepared.detectors, scenario, classes,
-                               seed, end - begin)
+        reader = InstantReader(out_file, prepared.detectors, spill=work / "crossings.pkl")
         try:
             libsumo.start(args)
         except Exception as err:  # libsumo raises its own error type
@@ -164,36 +155,38 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
         type_info: dict[str, tuple[str, float]] = {}
         try:
             t = begin
-            while t < end and collector.error is None:
+            while t < end:
                 t = min(t + CHUNK_S, end)
-                libsumo.simulationStep(t)  # a process collector works meanwhile
+                libsumo.simulationStep(t)
                 _update_types(libsumo, type_info)
-                collector.submit(False, type_info)
+                reader.poll(min_bytes=POLL_BYTES)
                 if progress is not None:
-                    progress(t, collector.count)
+                    progress(t, reader.count)
             inserted = int(float(libsumo.simulation.getParameter("", "stats.vehicles.inserted")))
             teleports = int(float(libsumo.simulation.getParameter("", "stats.teleports.total")))
         finally:
             libsumo.close()
-            collector.submit(True, type_info)
-            chunks = collector.finish()
-            if chunks is None:  # the helper process failed: parse the whole output here
-                collector = _SyncCollector(reader, lambda rec, ti: chunk_tables(
-                    rec, scenario, classes, seed, ti))
-                collector.submit(True, type_info)
-                chunks = collector.finish()
+        _release_freed_memory()  # what SUMO freed at close: room for the tables
+        reader.poll(final=True)
+        records = reader.result()
     finally:
-        if collector is not None:
-            collector.close()
         shutil.rmtree(work, ignore_errors=True)
-    crossings, axles = finish_tables(chunks) if chunks else build_tables(
-        reader.result(), scenario, classes, seed, type_info)
+    crossings, axles = build_tables(records, scenario, classes, seed, type_info)
+    del records
     return TrafficResult(crossings=crossings, axles=axles, seed=int(seed), begin_s=begin,
                          end_s=end, vehicles_inserted=inserted, teleports=teleports,
                          wall_s=_time.perf_counter() - t0, prepared_key=prepared.key,
                          stats={"crossings": len(crossings), "axles": len(axles),
                                 "dropped_unclassified": crossings.attrs.get(
                                     "dropped_unclassified", 0)})
+
+
+def _release_freed_memory() -> None:
+    """Return the C heap's free pages to the system (glibc ``malloc_trim``; else nothing)."""
+    try:
+        ctypes.CDLL(None).malloc_trim(0)
+    except (OSError, AttributeError):
+        pass
 
 
 def _update_types(libsumo, type_info: dict) -> None:
@@ -204,148 +197,83 @@ def _update_types(libsumo, type_info: dict) -> None:
                               libsumo.vehicletype.getLength(tid))
 
 
-class _SyncCollector:
-    """Parses the instant loop output and builds chunk tables in this process, between steps."""
-
-    def __init__(self, reader: "InstantReader", build: Callable):
-        self.reader, self.build = reader, build
-        self.chunks: list[tuple[pd.DataFrame, pd.DataFrame]] = []
-        self.error: BaseException | None = None
-        self.count = 0
-
-    def submit(self, final: bool, type_info: dict) -> None:
-        if self.error is not None:
-            return
-        try:
-            self.reader.poll(final=final)
-            if self.reader.parts:
-                records = self.reader.result()
-                self.reader.parts.clear()
-                self.chunks.append(self.build(records, type_info))
-                self.count += len(self.chunks[-1][0])
-        except BaseException as err:  # raised by finish(), after SUMO is closed
-            self.error = err
-
-    def finish(self) -> list[tuple[pd.DataFrame, pd.DataFrame]]:
-        if self.error is not None:
-            raise self.error
-        return self.chunks
-
-    def close(self) -> None:
-        pass
-
-
-class _ProcessCollector:
-    """The same work in a helper process, so it runs on another core while SUMO steps
-    (libsumo keeps the GIL during ``simulationStep``: a thread would not overlap). Commands go
-    down the child's stdin as JSON lines; the tables come back as a pickle file."""
-
-    def __init__(self, work: Path, job: tuple):
-        self.work = work
-        with open(work / "collector.job.pkl", "wb") as fh:
-            pickle.dump(job, fh, protocol=pickle.HIGHEST_PROTOCOL)
-        code = "from sbeh_yield.traffic import _collector_main; _collector_main()"
-        env = dict(os.environ)  # find this very package, installed or not
-        env["PYTHONPATH"] = os.pathsep.join(
-            p for p in (str(Path(__file__).resolve().parents[1]), env.get("PYTHONPATH")) if p)
-        self.proc = subprocess.Popen([sys.executable, "-c", code, str(work)], env=env,
-                                     stdin=subprocess.PIPE, stdout=subprocess.PIPE,
-                                     stderr=subprocess.PIPE, text=True, bufsize=1)
-        self.count = 0
-        self.error: BaseException | None = None
-        self._done = threading.Event()
-        self._reader = threading.Thread(target=self._replies, daemon=True)
-        self._reader.start()
-
-    def _replies(self) -> None:
-        for line in self.proc.stdout:
-            msg = json.loads(line)
-            if "count" in msg:
-                self.count = msg["count"]
-            if "error" in msg:
-                with open(msg["error"], "rb") as fh:
-                    self.error = pickle.load(fh)
-            if msg.get("done") or "error" in msg:
-                break
-        self._done.set()
-
-    def submit(self, final: bool, type_info: dict) -> None:
-        if self.error is None and self.proc.poll() is None:
-            try:
-                self.proc.stdin.write(json.dumps({"final": final, "types": type_info}) + "\n")
-                self.proc.stdin.flush()
-            except OSError:  # the child died: finish() falls back to parsing here
-                pass
-
-    def finish(self) -> list[tuple[pd.DataFrame, pd.DataFrame]] | None:
-        """Wait for the last chunk; raise what the collector raised; None if it failed."""
-        self._done.wait()
-        try:
-            self.proc.stdin.close()
-        except OSError:
-            pass
-        self.proc.stderr.read()
-        self.proc.wait()
-        if self.error is not None:
-            raise self.error
-        result = self.work / "collector.result.pkl"
-        if not result.exists():
-            return None
-        with open(result, "rb") as fh:
-            return pickle.load(fh)
-
-    def close(self) -> None:
-        """Stop the child if it still runs (after an error in the parent)."""
-        if self.proc.poll() is None:
-            self.proc.kill()
-            self.proc.wait()
-
-
-def _collector_main() -> None:
-    """Entry of the collector process: ``python -c ... WORKDIR``."""
-    work = Path(sys.argv[1])
-    with open(work / "collector.job.pkl", "rb") as fh:
-        out_file, detectors, scenario, classes, seed = pickle.load(fh)
-    sync = _SyncCollector(InstantReader(out_file, detectors),
-                          lambda rec, ti: chunk_tables(rec, scenario, classes, seed, ti))
-    for line in sys.stdin:
-        cmd = json.loads(line)
-        sync.submit(cmd["final"], {k: tuple(v) for k, v in cmd["types"].items()})
-        if sync.error is not None:  # handed to the parent, raised there
-            path = work / "collector.error.pkl"
-            with open(path, "wb") as fh:
-                pickle.dump(sync.error, fh)
-            print(json.dumps({"error": str(path)}), flush=True)
-            return
-        if cmd["final"]:
-            with open(work / "collector.result.pkl", "wb") as fh:
-                pickle.dump(sync.chunks, fh, protocol=pickle.HIGHEST_PROTOCOL)
-            print(json.dumps({"done": True, "count": sync.count}), flush=True)
-            return
-        print(json.dumps({"count": sync.count}), flush=True)
-
-
-def _collector(work: Path, reader: "InstantReader", out_file: Path, detectors: pd.DataFrame,
-               scenario, classes, seed: int, period_s: float):
-    """A process collector when ``PARALLEL_COLLECTOR``, the period is long enough, there is a
-    second core and a process can be started; else one in this process."""
-    inline = os.environ.get("SBEH_YIELD_COLLECTOR") == "inline"  # set by a worker pool that fills the cores
-    if PARALLEL_COLLECTOR and not inline and period_s >= PARALLEL_MIN_PERIOD_S and (os.cpu_count() or 1) > 1:
-        try:
-            return _ProcessCollector(work, (out_file, detectors, scenario, classes, seed))
-        except (OSError, pickle.PicklingError):
-            pass
-    return _SyncCollector(reader, lambda rec, ti: chunk_tables(rec, scenario, classes, seed,
-                                                               ti))
-
-
 # --- reading the instant loop records --------------------------------------------------------
 
-_RECORD = re.compile(r'<instantOut id="([^"]*)" time="([^"]*)" state="([^"]*)" '
-                     r'vehID="([^"]*)" speed="([^"]*)" length="([^"]*)" type="([^"]*)"')
+#: The text around the quoted attribute values of an ``instantOut`` record, in SUMO's fixed
+#: order (``occupancy`` and ``gap`` may follow and are not needed).
+_TOKENS = (b"<instantOut id=", b" time=", b" state=", b" vehID=", b" speed=", b" length=",
+           b" type=")
+_STATES = pa.array(["enter", "stay", "leave"], type=pa.large_string())
 
 
-_STATES = {"enter": 0, "stay": 1, "leave": 2}
+def _spans(buf: np.ndarray, a: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The bytes ``buf[a[i]:b[i]]`` of all ``i`` concatenated, and their offsets."""
+    n = b - a
+    off = np.zeros(len(n) + 1, dtype=np.int64)
+    np.cumsum(n, out=off[1:])
+    return buf[np.repeat(a - off[:-1], n) + np.arange(off[-1])], off
+
+
+def _strings(buf: np.ndarray, a: np.ndarray, b: np.ndarray) -> pa.Array:
+    """``buf[a[i]:b[i]]`` as an Arrow string array (XML escapes resolved)."""
+    data, off = _spans(buf, a, b)
+    arr = pa.LargeStringArray.from_buffers(len(a), pa.py_buffer(off), pa.py_buffer(data))
+    if (data == ord("&")).any():  # ids with XML escapes: rare, so done in Python
+        arr = pa.array([html.unescape(x) for x in arr.to_pylist()], type=pa.large_string())
+    return arr
+
+
+def parse_records(data: bytes, where: Path | str = "instantInductionLoop output"
+                  ) -> dict[str, np.ndarray] | None:
+    """The ``instantOut`` records in complete lines of instantInductionLoop XML output.
+
+    Vectorized over the bytes: the attribute values lie between consecutive double quotes
+    (SUMO escapes quotes inside values), so the quote positions after each ``<instantOut``
+    delimit them; the text between the values must be SUMO's fixed attribute order, else a
+    RuntimeError. Numbers are converted by Arrow (correctly rounded, as ``float()``).
+
+    Returns
+    -------
+    dict with ``det`` (Arrow string), ``time`` [s], ``state`` (``enter``/``stay``/``leave``
+    -> 0/1/2), ``veh`` and ``type`` (object arrays of str), ``speed`` [m/s], ``length`` [m];
+    None if there is no record.
+    """
+    buf = np.frombuffer(data, dtype=np.uint8)
+    width = len(_TOKENS[0])
+    lt = np.flatnonzero(buf[:max(len(buf) - width, 0)] == ord("<"))
+    head, _ = _spans(buf, lt, lt + width)
+    is_rec = (head.reshape(-1, width) == np.frombuffer(_TOKENS[0], np.uint8)).all(axis=1) \
+        if len(lt) else np.zeros(0, dtype=bool)
+    at = lt[is_rec]
+    if not len(at):
+        return None
+    quotes = np.flatnonzero(buf == ord('"'))
+    qi = np.searchsorted(quotes, at)
+    nv = len(_TOKENS)
+    if qi[-1] + 2 * nv - 1 >= len(quotes) or (quotes[qi] != at + width).any():
+        raise RuntimeError(f"unexpected instantInductionLoop record format in {where}")
+    # the text between the values must be _TOKENS[1:]: its length in every record, its
+    # bytes in the first (SUMO writes every record with the same code)
+    k = np.arange(1, nv)
+    a = quotes[qi[:, None] + 2 * k - 1] + 1
+    b = quotes[qi[:, None] + 2 * k]
+    if not ((b - a == [len(t) for t in _TOKENS[1:]]).all() and all(
+            data[i:j] == t for i, j, t in zip(a[0], b[0], _TOKENS[1:]))):
+        raise RuntimeError(f"unexpected instantInductionLoop record format in {where}")
+
+    def value(*ks):  # values k of all records, for each k in turn
+        q = np.concatenate([qi + 2 * k for k in ks])
+        return _strings(buf, quotes[q] + 1, quotes[q + 1])
+
+    def objects(k):  # one str object per distinct value
+        enc = pc.dictionary_encode(value(k))
+        return enc.dictionary.to_numpy(zero_copy_only=False)[enc.indices.to_numpy()]
+
+    n = len(at)
+    time_s, speed, length = pc.cast(value(1, 4, 5), pa.float64()).to_numpy().reshape(3, n)
+    state = pc.index_in(value(2), value_set=_STATES).fill_null(1)
+    return {"det": value(0), "time": time_s, "state": state.to_numpy().astype(np.int8),
+            "veh": objects(3), "speed": speed, "length": length, "type": objects(6)}
 
 
 class InstantReader:
@@ -355,15 +283,16 @@ class InstantReader:
     leave. A leave followed at the same instant by an entry on another lane of the same bump
     (a lane change over the bump) continues the crossing. Records of a vehicle that appears on
     a detector without entering it (inserted there) are dropped. Each :meth:`poll` reads the
-    complete lines SUMO has flushed since the last one (a regular expression over SUMO's fixed
-    attribute order: several times faster than an XML parser) and keeps only unfinished
-    crossings' records, so memory holds the finished crossings and little else.
+    complete lines SUMO has flushed since the last one (:func:`parse_records`) and keeps only
+    unfinished crossings' records, so memory holds the finished crossings (numbers, and one
+    shared str per vehicle and type) and little else.
     """
 
-    def __init__(self, path: Path, detectors: pd.DataFrame):
+    def __init__(self, path: Path, detectors: pd.DataFrame, spill: Path | None = None):
         self.path = Path(path)
+        self.spill = None if spill is None else Path(spill)  # finished crossings go here
         self.offset = 0
-        self.det_code = {d: i for i, d in enumerate(detectors["det_id"])}
+        self.det_ids = pa.array(list(detectors["det_id"]), type=pa.large_string())
         bumps = list(dict.fromkeys(detectors["bump_id"]))
         self.bump_ids = np.array(bumps, dtype=object)
         self.det_bump = np.array([bumps.index(b) for b in detectors["bump_id"]], dtype=np.int64)
@@ -380,31 +309,29 @@ class InstantReader:
             fh.seek(self.offset)
             data = fh.read()
         cut = data.rfind(b"\n") + 1
-        data = data[:cut]
         self.offset += cut
-        text = data.decode()
-        rows = _RECORD.findall(text)
-        if len(rows) != text.count("<instantOut "):
-            raise RuntimeError(f"unexpected instantInductionLoop record format in {self.path}")
-        if not rows:
+        rec = parse_records(data[:cut], self.path)
+        if rec is None:
             return None
-        cols = list(zip(*rows))
-        if "&" in text:  # XML escapes in ids
-            cols = [[html.unescape(x) for x in c] if i in (0, 3, 6) else c
-                    for i, c in enumerate(cols)]
-        code = self.det_code
-        n = len(rows)
-        rec = {"det": np.array([code[x] for x in cols[0]], dtype=np.int64),
-               "state": np.array([_STATES.get(x, 1) for x in cols[2]], dtype=np.int8),
-               "veh": np.array(cols[3], dtype=object), "type": np.array(cols[6], dtype=object),
-               "time": np.array(cols[1], dtype=float), "speed": np.array(cols[4], dtype=float),
-               "length": np.array(cols[5], dtype=float),
-               "seq": np.arange(self.seq, self.seq + n, dtype=np.int64)}
+        det = pc.index_in(rec["det"], value_set=self.det_ids)
+        if det.null_count:
+            raise RuntimeError(f"unknown detector in {self.path}: "
+                               f"{rec['det'].filter(det.is_null())[0]}")
+        rec["det"] = det.to_numpy().astype(np.int64)
+        n = len(rec["time"])
+        rec["seq"] = np.arange(self.seq, self.seq + n, dtype=np.int64)
         self.seq += n
         return rec
 
-    def poll(self, final: bool = False) -> None:
-        """Parse new complete lines; finish crossings that ended over 5 s ago (all if final)."""
+    def poll(self, final: bool = False, min_bytes: int = 0) -> None:
+        """Parse new complete lines; finish crossings that ended over 5 s ago (all if final).
+
+        Unless ``final``, nothing is done while fewer than ``min_bytes`` are new (fewer,
+        larger parses cost less).
+        """
+        if not final and min_bytes > 0 and (
+                not self.path.exists() or self.path.stat().st_size - self.offset < min_bytes):
+            return
         new = self._read()
         frames = [f for f in (self.carry, new) if f is not None]
         if not frames:
@@ -414,13 +341,29 @@ class InstantReader:
         horizon = math.inf if final else float(rec["time"].max()) - 5.0
         done, self.carry = self._assemble(rec, horizon)
         if done is not None:
-            self.parts.append(done)
+            if self.spill is None:
+                self.parts.append(done)
+            else:
+                with open(self.spill, "ab") as fh:
+                    pickle.dump(done, fh, protocol=pickle.HIGHEST_PROTOCOL)
             self.count += len(done["vehicle_id"])
+
+    def _finished(self) -> list[dict]:
+        """The finished crossings' parts, from memory and from the spill file."""
+        parts = []
+        if self.spill is not None and self.spill.exists():
+            with open(self.spill, "rb") as fh:
+                while True:
+                    try:
+                        parts.append(pickle.load(fh))
+                    except EOFError:
+                        break
+        return parts + self.parts
 
     def _assemble(self, rec: dict, horizon: float):
         """Split records into finished crossings (columnar) and the records still open."""
         bump = self.det_bump[rec["det"]]
-        _, veh_code = np.unique(rec["veh"], return_inverse=True)
+        veh_code = pd.factorize(rec["veh"])[0]
         order = np.lexsort((rec["seq"], veh_code, bump))
         rec = {k: v[order] for k, v in rec.items()}
         bump, veh_code = bump[order], veh_code[order]
@@ -467,13 +410,15 @@ class InstantReader:
         """Columnar crossings: header columns and CSR breakpoints (``bp_start``, times, speeds)."""
         keys = ("bump_id", "lane_index", "vehicle_id", "vtype_id", "length_m", "bp_time",
                 "bp_speed")
-        if not self.parts:
+        parts = self._finished()
+        if not parts:
             out = {k: np.zeros(0, dtype=object if k in ("bump_id", "vehicle_id", "vtype_id")
                                 else (np.int64 if k == "lane_index" else float)) for k in keys}
             out["bp_start"] = np.zeros(1, dtype=np.int64)
             return out
-        out = {k: np.concatenate([p[k] for p in self.parts]) for k in keys}
-        counts = np.concatenate([p["bp_count"] for p in self.parts])
+        out = {k: np.concatenate([p[k] for p in parts]) for k in keys}
+        counts = np.concatenate([p["bp_count"] for p in parts])
+        del parts
         start = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
         # canonical order (bump, lane, entry time, vehicle), whatever the flush points were,
         # so that sums over breakpoints are bit-identical from run to run

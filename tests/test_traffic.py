@@ -284,7 +284,7 @@ def test_reader_result_independent_of_flush_points(road, tmp_path, cache):
     whole.poll(final=True)
     piece_file = tmp_path / "pieces.xml"
     piece_file.write_bytes(b"")
-    pieces = traffic.InstantReader(piece_file, prepared.detectors)
+    pieces = traffic.InstantReader(piece_file, prepared.detectors, spill=tmp_path / "s.pkl")
     rng = np.random.default_rng(1)
     cuts = np.sort(rng.integers(0, len(data), 40))
     prev = 0
@@ -294,6 +294,7 @@ def test_reader_result_independent_of_flush_points(road, tmp_path, cache):
         prev = c
         pieces.poll()
     pieces.poll(final=True)
+    assert not pieces.parts and (tmp_path / "s.pkl").stat().st_size > 0  # all spilled
     a, b = whole.result(), pieces.result()
     ka = np.lexsort((a["bp_time"][a["bp_start"][:-1]], a["vehicle_id"].astype(str)))
     kb = np.lexsort((b["bp_time"][b["bp_start"][:-1]], b["vehicle_id"].astype(str)))
@@ -441,21 +442,7 @@ def test_vehicles_departing_past_a_bump_do_not_cross_it(tmp_path, cache):
     assert res.vehicles_inserted == 3  # f.0, early and late all drove
 
 
-def test_collector_process_and_in_process_agree(road, cache, monkeypatch):
-    sc, res, _ = road  # the fixture's 900 s ran with the in-process collector
-    monkeypatch.setattr(traffic, "PARALLEL_MIN_PERIOD_S", 0.0)
-    spy = []
-    real = traffic._ProcessCollector
-    monkeypatch.setattr(traffic, "_ProcessCollector", lambda *a: spy.append(1) or real(*a))
-    local = traffic.run_traffic(sc, 1, cache_dir=cache)
-    assert spy  # the helper process did the work
-    pd.testing.assert_frame_equal(res.crossings, local.crossings)
-    pd.testing.assert_frame_equal(res.axles, local.axles)
-
-
-@pytest.mark.parametrize("parallel", [True, False])
-def test_error_while_building_tables_reaches_the_caller(tmp_path, cache, monkeypatch, parallel):
-    monkeypatch.setattr(traffic, "PARALLEL_MIN_PERIOD_S", 0.0 if parallel else 1e9)
+def test_error_while_building_tables_reaches_the_caller(tmp_path, cache):
     folder = make_road(tmp_path / "road", vph=600, end_s=100, sim_end_s=300)
     add = folder / "vtypes.add.xml"
     add.write_text(add.read_text().replace('value="passenger_car"', 'value="spaceship"'))
@@ -463,9 +450,20 @@ def test_error_while_building_tables_reaches_the_caller(tmp_path, cache, monkeyp
         traffic.run_traffic(load_scenario(folder), 1, cache_dir=cache)
 
 
-def test_failed_helper_process_falls_back_to_parsing_here(road, cache, monkeypatch):
-    sc, res, _ = road
-    monkeypatch.setattr(traffic, "PARALLEL_MIN_PERIOD_S", 0.0)
-    monkeypatch.setattr(traffic.sys, "executable", "/bin/false")  # the child dies at once
-    again = traffic.run_traffic(sc, 1, cache_dir=cache)
-    pd.testing.assert_frame_equal(res.crossings, again.crossings)
+def test_parser_reads_escapes_extra_attributes_and_rejects_other_formats(tmp_path):
+    lines = [_line("d_0", 10.5, "enter", "a&amp;b", 2.0, vtype="t&lt;1&gt;").replace(
+                 '"/>', '" gap="3.000000"/>'),
+             _line("d_0", 12.25, "leave", "a&amp;b", 2.5, vtype="t&lt;1&gt;").replace(
+                 '"/>', '" occupancy="1.000000"/>')]
+    rec = traffic.parse_records(("<instantE1>\n" + "".join(lines) + "</instantE1>\n").encode())
+    assert list(rec["veh"]) == ["a&b", "a&b"] and list(rec["type"]) == ["t<1>", "t<1>"]
+    assert list(rec["state"]) == [0, 2] and list(rec["time"]) == [10.5, 12.25]
+    assert list(rec["speed"]) == [2.0, 2.5] and list(rec["length"]) == [4.0, 4.0]
+    assert traffic.parse_records(b"<instantE1>\n</instantE1>\n") is None
+    swapped = _line("d_0", 1.0, "enter", "a", 2.0).replace(' speed=', ' sp33d=')
+    with pytest.raises(RuntimeError, match="record format"):
+        traffic.parse_records(swapped.encode())
+    path = tmp_path / "i.xml"
+    path.write_text(_line("nope", 1.0, "enter", "a", 2.0))
+    with pytest.raises(RuntimeError, match="unknown detector"):
+        traffic.InstantReader(path, _det_table()).poll(final=True)
