@@ -16,7 +16,12 @@ or slipping) every force is linear in the state and the profile input is linear 
   the input is smooth inside every step;
 * events located on the cubic Hermite interpolant of each step (free: it uses the first
   stage of the next step), then the step is redone exactly to the event, so the discrete mode
-  (contact, stop, clutch) is frozen inside every step and the ledger closes;
+  (contact, stop, clutch) is frozen inside every step and the ledger closes; an event function
+  that dips below zero and back inside a step (grazing) is found at the minimum of its own
+  cubic along the step, and a redo that ends after another event has fired is redone to that
+  one (nearly simultaneous events in the right order);
+* the right-hand side and the event functions are written on scalars, not on the scratch
+  arrays: numba keeps the stages in registers (2.3x faster than the array form);
 * energy terms (electrical, mechanical, tire work) integrated as extra RK4 states, impact
   losses booked exactly at each impact;
 * once the tire has left and the cover rests on the upper stop, the coasting generator decays

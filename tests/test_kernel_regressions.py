@@ -40,3 +40,19 @@ def test_cover_stays_between_its_stops(kmh):
                                _axle("car-front", sprung)[None, :], 0.3, 20000)
         assert tr[:, k.T_XB].min() >= -1e-9
         assert tr[:, k.T_XB].max() <= DESIGN.stroke_m + 1e-9
+
+
+def test_cover_grazing_its_stop_as_the_tire_lifts_off():
+    """A car's rear axle from a real campus stream: the cover reaches its lower stop (with no
+    speed to spare) just as the tire lifts off. The step's interpolant put the lift-off first,
+    and the cover went 29 um through its stop without an impact (1.2 % energy error); the redo
+    to the lift-off now sees the stop come first."""
+    times = np.array([0.0, 1.5293514278091583])
+    speeds = np.array([2.526319, 1.520093])
+    ap = np.array([[794.5335442224546, 120.0, 32000.0, 2000.0, 380000.0],
+                   [580.7936396082841, 100.0, 30000.0, 2000.0, 380000.0]])
+    coarse, tr = k.trace_stream(DESIGN.kernel_params(), True, times, speeds, ap, 0.3, 20000)
+    fine, _ = k.trace_stream(DESIGN.kernel_params(), True, times, speeds, ap, 0.02, 200000)
+    assert fine[1, k.O_BOTTOMED] == 1.0 and coarse[1, k.O_BOTTOMED] == 1.0
+    assert tr[:, k.T_XB].max() <= DESIGN.stroke_m + 1e-12
+    assert coarse[1, k.O_ENERGY] == pytest.approx(fine[1, k.O_ENERGY], rel=1e-3)
