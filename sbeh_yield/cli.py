@@ -15,9 +15,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     for command in (cli_run, cli_crossing, cli_traffic):
         command.register(sub)
-    from . import cli_counts
-    cli_counts.register(sub)
-    from . import cli_site; cli_site.register(sub)
+    from . import cli_counts, cli_site
+
+    for command in (cli_counts, cli_site):
+        command.register(sub)
     return parser
 
 
@@ -32,6 +33,11 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("sbeh-yield: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:  # the reader went away (`... --json | head`): not an error of ours
+        import os
+
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())  # no second error at exit
+        return 141
 
 
 if __name__ == "__main__":
