@@ -22,6 +22,7 @@ from __future__ import annotations
 import ctypes
 import html
 import math
+import os
 import pickle
 import shutil
 import tempfile
@@ -49,6 +50,11 @@ AXLE_UNITS = {"time_s": "s", "speed_mps": "m/s", "offset_m": "m", "axle_load_kg"
 CHUNK_S = 600.0
 #: New output [bytes] that makes a parsing round (about 1,800 records; the rest at the end).
 POLL_BYTES = 1 << 18
+#: Parse and build tables in a forked child on the second core while SUMO steps, for periods
+#: of at least ``PARALLEL_MIN_PERIOD_S`` [s]; it parses rounds of ``COLLECTOR_POLL_BYTES``.
+PARALLEL_COLLECTOR = True
+PARALLEL_MIN_PERIOD_S = 2 * 3600.0
+COLLECTOR_POLL_BYTES = 1 << 20
 #: Axles beyond the last record (vehicle left the network on the bump) move at least this [m/s].
 MIN_EXTRAPOLATION_SPEED_MPS = 0.1
 
@@ -147,6 +153,7 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
         args = sumo_args(scenario, prepared, seed, begin, end, (det_file,))
         netprep.sumo_home()
         reader = InstantReader(out_file, prepared.detectors, spill=work / "crossings.pkl")
+        collector = _ForkCollector.maybe(reader, scenario, classes, seed, work, end - begin)
         try:
             libsumo.start(args)
         except Exception as err:  # libsumo raises its own error type
@@ -155,24 +162,36 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
         type_info: dict[str, tuple[str, float]] = {}
         try:
             t = begin
-            while t < end:
+            while t < end and (collector is None or collector.error is None):
                 t = min(t + CHUNK_S, end)
-                libsumo.simulationStep(t)
+                libsumo.simulationStep(t)  # a forked collector parses meanwhile
                 _update_types(libsumo, type_info)
-                reader.poll(min_bytes=POLL_BYTES)
+                if collector is None:
+                    reader.poll(min_bytes=POLL_BYTES)
+                else:
+                    collector.submit(False, type_info)
                 if progress is not None:
-                    progress(t, reader.count)
+                    progress(t, reader.count if collector is None else collector.count)
             inserted = int(float(libsumo.simulation.getParameter("", "stats.vehicles.inserted")))
             teleports = int(float(libsumo.simulation.getParameter("", "stats.teleports.total")))
         finally:
-            libsumo.close()
+            libsumo.close()  # flushes the output: the last records are complete now
         _release_freed_memory()  # what SUMO freed at close: room for the tables
-        reader.poll(final=True)
-        records = reader.result()
+        tables = None
+        if collector is not None:
+            collector.submit(True, type_info)
+            tables = collector.finish()  # raises what the child raised; None if it died
+        if tables is None:  # in process (or the child failed: the whole output is on disk)
+            reader.poll(final=True)
+            records = reader.result()
     finally:
+        if collector is not None:
+            collector.close()
         shutil.rmtree(work, ignore_errors=True)
-    crossings, axles = build_tables(records, scenario, classes, seed, type_info)
-    del records
+    if tables is None:
+        tables = build_tables(records, scenario, classes, seed, type_info)
+        del records
+    crossings, axles = tables
     return TrafficResult(crossings=crossings, axles=axles, seed=int(seed), begin_s=begin,
                          end_s=end, vehicles_inserted=inserted, teleports=teleports,
                          wall_s=_time.perf_counter() - t0, prepared_key=prepared.key,
@@ -195,6 +214,112 @@ def _update_types(libsumo, type_info: dict) -> None:
         if tid not in type_info:
             type_info[tid] = (libsumo.vehicletype.getVehicleClass(tid),
                               libsumo.vehicletype.getLength(tid))
+
+
+class _ForkCollector:
+    """Parses the output and builds chunk tables in a forked child, on the second core, while
+    SUMO steps (libsumo keeps the GIL during ``simulationStep``: a thread would not overlap).
+
+    A fork shares the parent's modules and data (no imports, little private memory); it is
+    made before ``libsumo.start``, so no SUMO thread exists yet. Commands go down a pipe; the
+    tables come back in a pickle file, an error as the exception itself.
+    """
+
+    def __init__(self, reader: "InstantReader", build: Callable, work: Path):
+        import multiprocessing
+
+        ctx = multiprocessing.get_context("fork")
+        self.result = work / "collector.tables.pkl"
+        self.conn, child = ctx.Pipe()
+        self.proc = ctx.Process(target=_collector_child, args=(child, reader, build, self.result),
+                                daemon=True)
+        self.proc.start()
+        child.close()
+        self.count = 0
+        self.error: BaseException | None = None
+
+    @classmethod
+    def maybe(cls, reader, scenario, classes, seed: int, work: Path, period_s: float):
+        """A collector when ``PARALLEL_COLLECTOR``, the period is long enough, there is a
+        second core and fork (POSIX); else None (parse in process)."""
+        import multiprocessing
+
+        inline = os.environ.get("SBEH_YIELD_COLLECTOR") == "inline"  # a pool fills the cores
+        if (not PARALLEL_COLLECTOR or inline or period_s < PARALLEL_MIN_PERIOD_S
+                or (os.cpu_count() or 1) < 2
+                or "fork" not in multiprocessing.get_all_start_methods()):
+            return None
+        try:
+            return cls(reader, lambda rec, ti: chunk_tables(rec, scenario, classes, seed, ti),
+                       work)
+        except OSError:
+            return None
+
+    def _drain(self, block: bool = False):
+        """Read the child's messages; the last one, or None if it died."""
+        msg = ("count", self.count)
+        try:
+            while block or self.conn.poll():
+                msg = self.conn.recv()
+                if msg[0] == "count":
+                    self.count = msg[1]
+                elif msg[0] == "error":
+                    self.error = msg[1]
+                if block and msg[0] != "count":
+                    break
+        except (EOFError, OSError):
+            return None
+        return msg
+
+    def submit(self, final: bool, type_info: dict) -> None:
+        try:
+            self.conn.send((final, type_info))
+        except OSError:  # the child died: finish() returns None
+            pass
+        self._drain()
+
+    def finish(self) -> tuple[pd.DataFrame, pd.DataFrame] | None:
+        """The child's tables; raise what it raised; None if it failed."""
+        msg = self._drain(block=True) if self.error is None else ("error", self.error)
+        if self.error is not None:
+            raise self.error
+        if msg is None or msg[0] != "done":
+            return None
+        with open(self.result, "rb") as fh:
+            return pickle.load(fh)
+
+    def close(self) -> None:
+        self.conn.close()
+        if self.proc.is_alive():
+            self.proc.kill()
+        self.proc.join()
+
+
+def _collector_child(conn, reader: "InstantReader", build: Callable, result: Path) -> None:
+    """The forked collector: poll and build a chunk of tables per command, all at the end."""
+    reader.spill = None  # the child's memory holds its finished chunks
+    chunks: list[tuple[pd.DataFrame, pd.DataFrame]] = []
+    try:
+        while True:
+            final, type_info = conn.recv()
+            reader.poll(final=final, min_bytes=0 if final else COLLECTOR_POLL_BYTES)
+            if reader.parts:
+                chunks.append(build(reader.result(), type_info))
+                reader.parts.clear()
+            if final:
+                with open(result, "wb") as fh:
+                    pickle.dump(finish_tables(chunks or [build(reader.result(), type_info)]),
+                                fh, protocol=pickle.HIGHEST_PROTOCOL)
+                conn.send(("done",))
+                return
+            conn.send(("count", reader.count))
+    except EOFError:  # the parent went away
+        return
+    except BaseException as err:  # raised in the parent, after SUMO is closed
+        try:
+            conn.send(("error", err))
+        except Exception:  # not picklable: its text
+            conn.send(("error", RuntimeError(f"{type(err).__name__}: {err}")))
 
 
 # --- reading the instant loop records --------------------------------------------------------
