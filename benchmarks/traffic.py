@@ -1,18 +1,20 @@
 """Benchmark: the traffic layer against the plain ``sumo`` binary on the same prepared network.
 
-    python benchmarks/traffic.py [--scenario scenarios/district] [--json] [--repeat 2]
+    python benchmarks/traffic.py [--scenario scenarios/district] [--json] [--repeat 3]
+                                 [--inline] [--instructions 1h 24h]
 
 For a one-hour period (the morning peak, 07:00-08:00, from an empty network) and a full
 day, it runs (a) ``sumo`` on the prepared network (bumps split in, no detectors, no Python)
 and (b) ``sbeh_yield.traffic.run_traffic`` (libsumo, the instant loops, parsing, per-axle
-times, masses), each in a fresh process, and reports the ratio of wall times and each
-process's peak resident memory (``ru_maxrss`` of the child). The network preparation is cached
-before timing. Target: ``overhead_ratio`` <= 1.10 and the day's peak memory no more than the
-hour's. Wall times on a shared machine are noisy; ``--instructions 1h`` adds the ratio of
-instructions executed (valgrind callgrind), which load cannot disturb. For long periods the traffic
-layer parses in a helper process while SUMO steps (``collector_*``: its memory and CPU, not in
-``peak_rss_mb``/``cpu_ratio``), so on a machine with a free core its wall ratio is below its
-instruction ratio.
+times, masses), each in a fresh process, interleaved, and reports the ratio of the fastest
+wall times and each process's peak resident memory (``ru_maxrss`` of the child). The network
+preparation is cached before timing. Target: ``overhead_ratio`` <= 1.10 and the day's peak
+memory no more than the hour's. Wall times on a shared machine are noisy; ``cpu_ratio``
+compares CPU times and ``--instructions`` adds the ratio of instructions executed (valgrind
+callgrind), which load cannot disturb. For periods of two hours or more the traffic layer
+parses in a forked child while SUMO steps (``collector_*``: its CPU time, its private memory
+and its RSS including the pages it shares with the parent; none of it is in
+``peak_rss_mb``/``cpu_ratio``); ``--inline`` keeps the parse in process for every period.
 """
 
 from __future__ import annotations
@@ -51,6 +53,7 @@ def _child_traffic(scenario: str, begin: float, end: float, seed: int, run: bool
     helper = resource.getrusage(resource.RUSAGE_CHILDREN)  # the collector process, if any
     print(json.dumps({"wall_s": wall, "cpu_s": cpu, "helper_peak_rss_mb": helper.ru_maxrss / 1024,
                       "helper_cpu_s": helper.ru_utime + helper.ru_stime,
+                      "helper_private_mb": res.stats.get("collector_private_mb") or 0.0,
                       "crossings": len(res.crossings), "axles": len(res.axles),
                       "vehicles_inserted": res.vehicles_inserted}))
 
@@ -69,38 +72,47 @@ def _run_measured(cmd: list[str]) -> tuple[float, float, str, float]:
     return wall, usage.ru_maxrss / 1024.0, out, usage.ru_utime + usage.ru_stime
 
 
-def _instructions(cmd: list[str]) -> int:
-    """Instructions executed by ``cmd`` under valgrind's callgrind (deterministic, load-proof)."""
+def _instructions(cmd: list[str]) -> tuple[int, int]:
+    """Instructions executed by ``cmd`` under valgrind's callgrind (deterministic, load-proof):
+    by the process itself and by its forked children (the collector), summed."""
     import re
     import tempfile
 
     with tempfile.TemporaryDirectory() as tmp:
-        res = subprocess.run(["valgrind", "--tool=callgrind", f"--callgrind-out-file={tmp}/cg",
-                              *cmd], capture_output=True, text=True)
-    found = re.search(r"Collected : (\d+)", res.stderr)
-    if res.returncode != 0 or not found:
+        res = subprocess.run(["valgrind", "--tool=callgrind",
+                              f"--callgrind-out-file={tmp}/cg.%p", *cmd],
+                             capture_output=True, text=True)
+    found = re.findall(r"==(\d+)== Collected : (\d+)", res.stderr)
+    first = re.search(r"==(\d+)==", res.stderr)
+    if res.returncode != 0 or not found or first is None:
         sys.exit(f"valgrind failed: {res.stderr[-1000:]}")
-    return int(found.group(1))
+    own = sum(int(n) for pid, n in found if pid == first.group(1))
+    return own, sum(int(n) for pid, n in found if pid != first.group(1))
 
 
 def instruction_ratio(scenario: str, seed: int, begin: float, end: float, sumo_cmd) -> dict:
     """Instructions of the traffic layer's run (a child minus its import-and-load baseline)
-    over those of the plain ``sumo`` binary for the same period."""
+    over those of the plain ``sumo`` binary for the same period; the collector's apart."""
     child = [sys.executable, __file__, "--child", scenario, str(begin), str(end), str(seed)]
-    ours = _instructions(child) - _instructions([*child, "--no-run"])
-    plain = _instructions(sumo_cmd)
+    ours, collector = _instructions(child)
+    ours -= _instructions([*child, "--no-run"])[0]
+    plain = _instructions(sumo_cmd)[0]
     return {"traffic_instructions": ours, "sumo_instructions": plain,
-            "instruction_ratio": round(ours / plain, 3)}
+            "collector_instructions": collector, "instruction_ratio": round(ours / plain, 3)}
 
 
-def bench(scenario: str, seed: int, repeat: int, instructions: tuple[str, ...] = ()) -> dict:
+def bench(scenario: str, seed: int, repeat: int, instructions: tuple[str, ...] = (),
+          inline: bool = False) -> dict:
     from sbeh_yield import netprep
     from sbeh_yield.scenario import load_scenario
     from sbeh_yield.traffic import sumo_args
 
     sc = load_scenario(scenario)
     prepared = netprep.prepare(sc)  # warm the cache outside the timings
-    result = {"scenario": sc.name, "seed": seed, "repeat": repeat, "periods": {}}
+    if inline:  # the children inherit it: parse in process, no collector
+        os.environ["SBEH_YIELD_COLLECTOR"] = "inline"
+    result = {"scenario": sc.name, "seed": seed, "repeat": repeat,
+              "collector": "inline" if inline else "auto", "periods": {}}
     for name, (begin, end) in PERIODS.items():
         # sumo's own wall time includes loading the network and routes, as does ours
         sumo_cmd = [netprep.sumo_binary("sumo"), *sumo_args(sc, prepared, seed, begin, end)[1:]]
@@ -124,6 +136,7 @@ def bench(scenario: str, seed: int, repeat: int, instructions: tuple[str, ...] =
             "peak_rss_mb": round(rss_ours, 1), "sumo_peak_rss_mb": round(rss_sumo, 1),
             "collector_peak_rss_mb": round(info.get("helper_peak_rss_mb", 0.0), 1),
             "collector_cpu_s": round(info.get("helper_cpu_s", 0.0), 3),
+            "collector_private_mb": round(info.get("helper_private_mb", 0.0), 1),
             "crossings": info["crossings"], "axles": info["axles"],
             "vehicles_inserted": info["vehicles_inserted"]}
         if name in instructions:
@@ -148,8 +161,10 @@ def main() -> None:
                     metavar="PERIOD", help="also count instructions with valgrind for these "
                     "periods (1h takes about a minute, 24h about 15): a ratio that a busy "
                     "machine cannot disturb")
+    ap.add_argument("--inline", action="store_true",
+                    help="parse in process for every period (SBEH_YIELD_COLLECTOR=inline)")
     args = ap.parse_args()
-    res = bench(args.scenario, args.seed, args.repeat, tuple(args.instructions))
+    res = bench(args.scenario, args.seed, args.repeat, tuple(args.instructions), args.inline)
     if args.json:
         print(json.dumps(res))
         return
@@ -158,12 +173,14 @@ def main() -> None:
         print(f"  {name:>4}: sumo {p['sumo_wall_s']:7.2f} s, traffic layer "
               f"{p['traffic_wall_s']:7.2f} s, ratio {p['overhead_ratio']:.3f} (CPU "
               f"{p['cpu_ratio']:.3f}); peak RSS "
-              f"{p['peak_rss_mb']:.0f} MB + collector {p['collector_peak_rss_mb']:.0f} MB "
+              f"{p['peak_rss_mb']:.0f} MB + collector {p['collector_private_mb']:.0f} MB "
+              f"private ({p['collector_peak_rss_mb']:.0f} MB RSS with shared pages) "
               f"(sumo {p['sumo_peak_rss_mb']:.0f} MB); "
               f"{p['crossings']} crossings")
         if "instruction_ratio" in p:
             print(f"        instructions: ratio {p['instruction_ratio']:.3f} "
-                  f"({p['traffic_instructions']:.3e} vs sumo {p['sumo_instructions']:.3e})")
+                  f"({p['traffic_instructions']:.3e} vs sumo {p['sumo_instructions']:.3e}; "
+                  f"collector {p['collector_instructions']:.3e})")
 
 
 if __name__ == "__main__":

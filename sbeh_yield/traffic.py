@@ -188,6 +188,7 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
         if collector is not None:
             collector.close()
         shutil.rmtree(work, ignore_errors=True)
+    collector_mb = None if collector is None else collector.private_mb
     if tables is None:
         tables = build_tables(records, scenario, classes, seed, type_info)
         del records
@@ -197,7 +198,8 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
                          wall_s=_time.perf_counter() - t0, prepared_key=prepared.key,
                          stats={"crossings": len(crossings), "axles": len(axles),
                                 "dropped_unclassified": crossings.attrs.get(
-                                    "dropped_unclassified", 0)})
+                                    "dropped_unclassified", 0),
+                                "collector_private_mb": collector_mb})
 
 
 def _release_freed_memory() -> None:
@@ -237,6 +239,7 @@ class _ForkCollector:
         child.close()
         self.count = 0
         self.error: BaseException | None = None
+        self.private_mb = None  # the child's own memory [MB] (not shared with this process)
 
     @classmethod
     def maybe(cls, reader, scenario, classes, seed: int, work: Path, period_s: float):
@@ -285,6 +288,7 @@ class _ForkCollector:
             raise self.error
         if msg is None or msg[0] != "done":
             return None
+        self.private_mb = msg[1]
         with open(self.result, "rb") as fh:
             return pickle.load(fh)
 
@@ -293,6 +297,16 @@ class _ForkCollector:
         if self.proc.is_alive():
             self.proc.kill()
         self.proc.join()
+
+
+def _private_mb() -> float | None:
+    """This process's private (unshared) resident memory [MB]; None where unknown."""
+    try:
+        with open("/proc/self/smaps_rollup") as fh:
+            kb = sum(int(line.split()[1]) for line in fh if line.startswith("Private_"))
+        return kb / 1024.0
+    except (OSError, ValueError, IndexError):
+        return None
 
 
 def _collector_child(conn, reader: "InstantReader", build: Callable, result: Path) -> None:
@@ -310,7 +324,7 @@ def _collector_child(conn, reader: "InstantReader", build: Callable, result: Pat
                 with open(result, "wb") as fh:
                     pickle.dump(finish_tables(chunks or [build(reader.result(), type_info)]),
                                 fh, protocol=pickle.HIGHEST_PROTOCOL)
-                conn.send(("done",))
+                conn.send(("done", _private_mb()))
                 return
             conn.send(("count", reader.count))
     except EOFError:  # the parent went away
