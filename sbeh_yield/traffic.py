@@ -244,12 +244,15 @@ class _ForkCollector:
     @classmethod
     def maybe(cls, reader, scenario, classes, seed: int, work: Path, period_s: float):
         """A collector when ``PARALLEL_COLLECTOR``, the period is long enough, there is a
-        second core and fork (POSIX); else None (parse in process)."""
+        second core, fork (POSIX) and no other Python thread (a fork copies only the calling
+        thread: a dask worker's threads could hold locks); else None (parse in process)."""
         import multiprocessing
+        import threading
 
         inline = os.environ.get("SBEH_YIELD_COLLECTOR") == "inline"  # a pool fills the cores
         if (not PARALLEL_COLLECTOR or inline or period_s < PARALLEL_MIN_PERIOD_S
-                or (os.cpu_count() or 1) < 2
+                or (os.cpu_count() or 1) < 2 or threading.active_count() > 1
+                or threading.current_thread() is not threading.main_thread()
                 or "fork" not in multiprocessing.get_all_start_methods()):
             return None
         try:
