@@ -54,7 +54,7 @@ POLL_BYTES = 1 << 18
 #: of at least ``PARALLEL_MIN_PERIOD_S`` [s]; it parses rounds of ``COLLECTOR_POLL_BYTES``.
 PARALLEL_COLLECTOR = True
 PARALLEL_MIN_PERIOD_S = 2 * 3600.0
-COLLECTOR_POLL_BYTES = 1 << 20
+COLLECTOR_POLL_BYTES = 1 << 18
 #: Axles beyond the last record (vehicle left the network on the bump) move at least this [m/s].
 MIN_EXTRAPOLATION_SPEED_MPS = 0.1
 
@@ -240,6 +240,7 @@ class _ForkCollector:
         self.count = 0
         self.error: BaseException | None = None
         self.private_mb = None  # the child's own memory [MB] (not shared with this process)
+        self.output, self._sent_size, self._sent_types = reader.path, 0, -1
 
     @classmethod
     def maybe(cls, reader, scenario, classes, seed: int, work: Path, period_s: float):
@@ -278,10 +279,16 @@ class _ForkCollector:
         return msg
 
     def submit(self, final: bool, type_info: dict) -> None:
-        try:
-            self.conn.send((final, type_info))
-        except OSError:  # the child died: finish() returns None
-            pass
+        """Ask for a parsing round once ``COLLECTOR_POLL_BYTES`` are new (the whole rest if
+        ``final``), with the vehicle types known now (only when new)."""
+        size = self.output.stat().st_size if self.output.exists() else 0
+        if final or size - self._sent_size >= COLLECTOR_POLL_BYTES:
+            types = None if len(type_info) == self._sent_types else dict(type_info)
+            self._sent_size, self._sent_types = size, len(type_info)
+            try:
+                self.conn.send((final, types))
+            except OSError:  # the child died: finish() returns None
+                pass
         self._drain()
 
     def finish(self) -> tuple[pd.DataFrame, pd.DataFrame] | None:
@@ -313,13 +320,15 @@ def _private_mb() -> float | None:
 
 
 def _collector_child(conn, reader: "InstantReader", build: Callable, result: Path) -> None:
-    """The forked collector: poll and build a chunk of tables per command, all at the end."""
+    """The forked collector: parse and build a chunk of tables per command, all at the end."""
     reader.spill = None  # the child's memory holds its finished chunks
     chunks: list[tuple[pd.DataFrame, pd.DataFrame]] = []
+    type_info: dict = {}
     try:
         while True:
-            final, type_info = conn.recv()
-            reader.poll(final=final, min_bytes=0 if final else COLLECTOR_POLL_BYTES)
+            final, types = conn.recv()
+            type_info = type_info if types is None else types
+            reader.poll(final=final)
             if reader.parts:
                 chunks.append(build(reader.result(), type_info))
                 reader.parts.clear()
