@@ -14,7 +14,21 @@ vehicle or per step. The crossing time of a vehicle is the arrival of its front 
 Time base: SUMO's instant loops and FCD; SUMO's E1 loops report the same entry one step later
 (tested). Counts per (bump, lane) equal an E1 loop's ``nVehEntered`` at the same place.
 
-The records are parsed incrementally while SUMO runs, so memory holds only finished crossings.
+The records are parsed incrementally while SUMO runs (:func:`parse_records`: vectorized over
+the bytes, quote positions and Arrow casts, 0.06 s for a day's 9 MB where a regular
+expression took 0.3 s). Finished crossings go to a scratch file; the tables are built once,
+after SUMO has closed and its freed heap has gone back to the system, so the peak memory does
+not grow with the period. For periods of two hours or more a forked child (no imports: it
+shares the parent's pages; about 30 MB of its own) parses and builds the tables on the second
+core while SUMO steps, and the caller only unpickles them.
+
+Speed (``benchmarks/traffic.py``, the district scenario, a day on a 2-core VM): libsumo alone
+runs about 3-5 % slower than the ``sumo`` binary (same instructions, measured by CPU time),
+and SUMO's own XML writer for the instant loops costs 5.4 % more instructions
+(``MSInstantInductLoop::write``, about 30,000 instructions a record, 65,000 records a day;
+its CSV writer costs more, Parquet is readable only at the end). In process, parsing, tables
+and the per-vehicle mass draws add about 0.35 s a day (7 %); the forked collector leaves
+about 0.1 s of it in the caller.
 """
 
 from __future__ import annotations
@@ -247,14 +261,9 @@ class _ForkCollector:
         """A collector when ``PARALLEL_COLLECTOR``, the period is long enough, there is a
         second core, fork (POSIX) and no other Python thread (a fork copies only the calling
         thread: a dask worker's threads could hold locks); else None (parse in process)."""
-        import multiprocessing
-        import threading
-
         inline = os.environ.get("SBEH_YIELD_COLLECTOR") == "inline"  # a pool fills the cores
         if (not PARALLEL_COLLECTOR or inline or period_s < PARALLEL_MIN_PERIOD_S
-                or (os.cpu_count() or 1) < 2 or threading.active_count() > 1
-                or threading.current_thread() is not threading.main_thread()
-                or "fork" not in multiprocessing.get_all_start_methods()):
+                or not _fork_is_safe()):
             return None
         try:
             return cls(reader, lambda rec, ti: chunk_tables(rec, scenario, classes, seed, ti),
@@ -307,6 +316,16 @@ class _ForkCollector:
         if self.proc.is_alive():
             self.proc.kill()
         self.proc.join()
+
+
+def _fork_is_safe() -> bool:
+    """True with a second core, the fork start method, and this the only Python thread."""
+    import multiprocessing
+    import threading
+
+    return ((os.cpu_count() or 1) >= 2 and threading.active_count() == 1
+            and threading.current_thread() is threading.main_thread()
+            and "fork" in multiprocessing.get_all_start_methods())
 
 
 def _private_mb() -> float | None:
