@@ -1,14 +1,16 @@
 """Benchmark: the traffic layer against the plain ``sumo`` binary on the same prepared network.
 
-    python benchmarks/traffic.py [--scenario scenarios/district] [--json] [--repeat 3]
+    python benchmarks/traffic.py [--scenario scenarios/district] [--json] [--repeat 7]
                                  [--inline] [--instructions 1h 24h]
 
 For a one-hour period (the morning peak, 07:00-08:00, from an empty network) and a full
 day, it runs (a) ``sumo`` on the prepared network (bumps split in, no detectors, no Python)
-and (b) ``sbeh_yield.traffic.run_traffic`` (libsumo, the instant loops, parsing, per-axle
-times, masses), each in a fresh process, interleaved, and reports the ratio of the fastest
-wall times and each process's peak resident memory (``ru_maxrss`` of the child). The network
-preparation is cached before timing. Target: ``overhead_ratio`` <= 1.10 and the day's peak
+(b) the same ``sumo`` writing the instant loops the traffic layer uses (what SUMO's own
+detector output costs, ``detector_output_ratio``) and (c) ``sbeh_yield.traffic.run_traffic``
+(libsumo, the instant loops, parsing, per-axle times, masses), each in a fresh process,
+interleaved, and reports the ratio of the fastest wall times and each process's peak resident
+memory (``ru_maxrss`` of the child; ``total_memory_mb`` adds the collector's private
+memory). The network preparation is cached before timing. Target: ``overhead_ratio`` <= 1.10 and the day's peak
 memory no more than the hour's. Wall times on a shared machine are noisy; ``cpu_ratio``
 compares CPU times and ``--instructions`` adds the ratio of instructions executed (valgrind
 callgrind), which load cannot disturb. For periods of two hours or more the traffic layer
@@ -22,8 +24,10 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -105,10 +109,14 @@ def bench(scenario: str, seed: int, repeat: int, instructions: tuple[str, ...] =
           inline: bool = False) -> dict:
     from sbeh_yield import netprep
     from sbeh_yield.scenario import load_scenario
-    from sbeh_yield.traffic import sumo_args
+    from sbeh_yield.traffic import sumo_args, write_detectors
 
     sc = load_scenario(scenario)
     prepared = netprep.prepare(sc)  # warm the cache outside the timings
+    scratch = Path(tempfile.mkdtemp(prefix="sbeh-bench-"))
+    # the same instant loops the traffic layer puts in, written by the plain binary
+    detectors = write_detectors(prepared.detectors, scratch / "detectors.add.xml",
+                                scratch / "instant.xml")
     if inline:  # the children inherit it: parse in process, no collector
         os.environ["SBEH_YIELD_COLLECTOR"] = "inline"
     result = {"scenario": sc.name, "seed": seed, "repeat": repeat,
@@ -116,10 +124,12 @@ def bench(scenario: str, seed: int, repeat: int, instructions: tuple[str, ...] =
     for name, (begin, end) in PERIODS.items():
         # sumo's own wall time includes loading the network and routes, as does ours
         sumo_cmd = [netprep.sumo_binary("sumo"), *sumo_args(sc, prepared, seed, begin, end)[1:]]
-        sumo_runs, runs = [], []
-        for _ in range(repeat):  # interleaved, so background load hits both alike
+        det_cmd = [sumo_cmd[0], *sumo_args(sc, prepared, seed, begin, end, (detectors,))[1:]]
+        sumo_runs, det_runs, runs = [], [], []
+        for _ in range(repeat):  # interleaved, so background load hits all alike
             w_s, rss_s, _, cpu_s = _run_measured(sumo_cmd)
             sumo_runs.append((w_s, rss_s, cpu_s))
+            det_runs.append(_run_measured(det_cmd)[0])
             wall, rss, out, _ = _run_measured([sys.executable, __file__, "--child", scenario,
                                             str(begin), str(end), str(seed)])
             info = json.loads(out.strip().splitlines()[-1])
@@ -128,12 +138,18 @@ def bench(scenario: str, seed: int, repeat: int, instructions: tuple[str, ...] =
         cpu_sumo = min(r[2] for r in sumo_runs)
         cpu_ours = min(r[2]["cpu_s"] for r in runs)
         t_ours, rss_ours, info = min(runs, key=lambda r: r[0])
+        t_det = min(det_runs)
+        private = info.get("helper_private_mb", 0.0)
         result["periods"][name] = {
             "begin_s": begin, "end_s": end, "sumo_wall_s": round(t_sumo, 3),
             "traffic_wall_s": round(t_ours, 3), "overhead_ratio": round(t_ours / t_sumo, 3),
             "sumo_cpu_s": round(cpu_sumo, 3), "traffic_cpu_s": round(cpu_ours, 3),
             "cpu_ratio": round(cpu_ours / cpu_sumo, 3),
+            "sumo_with_detectors_wall_s": round(t_det, 3),
+            "detector_output_ratio": round(t_det / t_sumo, 3),
+            "overhead_ratio_vs_sumo_with_detectors": round(t_ours / t_det, 3),
             "peak_rss_mb": round(rss_ours, 1), "sumo_peak_rss_mb": round(rss_sumo, 1),
+            "total_memory_mb": round(rss_ours + private, 1),
             "collector_peak_rss_mb": round(info.get("helper_peak_rss_mb", 0.0), 1),
             "collector_cpu_s": round(info.get("helper_cpu_s", 0.0), 3),
             "collector_private_mb": round(info.get("helper_private_mb", 0.0), 1),
@@ -142,6 +158,7 @@ def bench(scenario: str, seed: int, repeat: int, instructions: tuple[str, ...] =
         if name in instructions:
             result["periods"][name].update(instruction_ratio(scenario, seed, begin, end,
                                                              sumo_cmd))
+    shutil.rmtree(scratch, ignore_errors=True)
     result["overhead_ratio"] = {k: v["overhead_ratio"] for k, v in result["periods"].items()}
     result["peak_rss_mb"] = {k: v["peak_rss_mb"] for k, v in result["periods"].items()}
     return result
@@ -155,7 +172,9 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenario", default=str(ROOT / "scenarios" / "district"))
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--repeat", type=int, default=2, help="runs per case; the fastest counts")
+    ap.add_argument("--repeat", type=int, default=7,
+                    help="runs per case, interleaved; the fastest counts (this VM's wall times "
+                    "vary by 20-40 %% from run to run: 2 runs were not enough)")
     ap.add_argument("--json", action="store_true", help="print one JSON object")
     ap.add_argument("--instructions", nargs="*", choices=list(PERIODS), default=(),
                     metavar="PERIOD", help="also count instructions with valgrind for these "
@@ -172,7 +191,9 @@ def main() -> None:
     for name, p in res["periods"].items():
         print(f"  {name:>4}: sumo {p['sumo_wall_s']:7.2f} s, traffic layer "
               f"{p['traffic_wall_s']:7.2f} s, ratio {p['overhead_ratio']:.3f} (CPU "
-              f"{p['cpu_ratio']:.3f}); peak RSS "
+              f"{p['cpu_ratio']:.3f}); sumo writing the same instant loops "
+              f"{p['sumo_with_detectors_wall_s']:.2f} s (ratio {p['detector_output_ratio']:.3f}; "
+              f"traffic layer over it {p['overhead_ratio_vs_sumo_with_detectors']:.3f}); peak RSS "
               f"{p['peak_rss_mb']:.0f} MB + collector {p['collector_private_mb']:.0f} MB "
               f"private ({p['collector_peak_rss_mb']:.0f} MB RSS with shared pages) "
               f"(sumo {p['sumo_peak_rss_mb']:.0f} MB); "

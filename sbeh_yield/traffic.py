@@ -17,18 +17,17 @@ Time base: SUMO's instant loops and FCD; SUMO's E1 loops report the same entry o
 The records are parsed incrementally while SUMO runs (:func:`parse_records`: vectorized over
 the bytes, quote positions and Arrow casts, 0.06 s for a day's 9 MB where a regular
 expression took 0.3 s). Finished crossings go to a scratch file; the tables are built once,
-after SUMO has closed and its freed heap has gone back to the system, so the peak memory does
-not grow with the period. For periods of two hours or more a forked child (no imports: it
-shares the parent's pages; about 30 MB of its own) parses and builds the tables on the second
-core while SUMO steps, and the caller only unpickles them.
+after SUMO has closed. For periods of two hours or more a forked child (no imports: it
+shares the parent's pages; about 18 MB of its own, the same for an hour and a day) parses and
+builds chunk tables on the second core while SUMO steps, writing each to a file at once; the
+caller joins them after SUMO has closed.
 
-Speed (``benchmarks/traffic.py``, the district scenario, a day on a 2-core VM): libsumo alone
-runs about 3-5 % slower than the ``sumo`` binary (same instructions, measured by CPU time),
-and SUMO's own XML writer for the instant loops costs 5.4 % more instructions
-(``MSInstantInductLoop::write``, about 30,000 instructions a record, 65,000 records a day;
-its CSV writer costs more, Parquet is readable only at the end). In process, parsing, tables
-and the per-vehicle mass draws add about 0.35 s a day (7 %); the forked collector leaves
-about 0.1 s of it in the caller.
+Speed (``benchmarks/traffic.py``, the district scenario, best of 7 on a 2-core VM): SUMO's
+own XML writer for the instant loops costs the plain ``sumo`` binary about 8-9 % of a day
+(4 % more instructions, ``MSInstantInductLoop::write`` formatting about 30,000 instructions
+a record, 65,000 records a day; its CSV and Parquet writers cost more). The traffic layer
+adds about 2-6 % over the binary writing the same loops: libsumo's stepping, and about
+0.1 s a day of Python in the caller (0.4 s when parsing in process).
 """
 
 from __future__ import annotations
@@ -237,15 +236,17 @@ class _ForkCollector:
     SUMO steps (libsumo keeps the GIL during ``simulationStep``: a thread would not overlap).
 
     A fork shares the parent's modules and data (no imports, little private memory); it is
-    made before ``libsumo.start``, so no SUMO thread exists yet. Commands go down a pipe; the
-    tables come back in a pickle file, an error as the exception itself.
+    made before ``libsumo.start``, so no SUMO thread exists yet. Commands go down a pipe; each
+    round's chunk tables go to a pickle file at once (the child's memory does not grow with
+    the period), which the caller joins after SUMO has closed; an error comes back as the
+    exception itself.
     """
 
     def __init__(self, reader: "InstantReader", build: Callable, work: Path):
         import multiprocessing
 
         ctx = multiprocessing.get_context("fork")
-        self.result = work / "collector.tables.pkl"
+        self.result = work / "collector.chunk"  # + ".<n>.pkl"
         self.conn, child = ctx.Pipe()
         self.proc = ctx.Process(target=_collector_child, args=(child, reader, build, self.result),
                                 daemon=True)
@@ -307,9 +308,14 @@ class _ForkCollector:
             raise self.error
         if msg is None or msg[0] != "done":
             return None
-        self.private_mb = msg[1]
-        with open(self.result, "rb") as fh:
-            return pickle.load(fh)
+        self.private_mb, n_chunks = msg[1], msg[2]
+        chunks = []
+        for i in range(n_chunks):
+            path = self.result.with_name(f"{self.result.name}.{i}.pkl")
+            with open(path, "rb") as fh:
+                chunks.append(pickle.load(fh))
+            path.unlink()
+        return finish_tables(chunks)
 
     def close(self) -> None:
         self.conn.close()
@@ -339,23 +345,30 @@ def _private_mb() -> float | None:
 
 
 def _collector_child(conn, reader: "InstantReader", build: Callable, result: Path) -> None:
-    """The forked collector: parse and build a chunk of tables per command, all at the end."""
-    reader.spill = None  # the child's memory holds its finished chunks
-    chunks: list[tuple[pd.DataFrame, pd.DataFrame]] = []
+    """The forked collector: parse and build a chunk of tables per command, each written to
+    ``<result>.<n>.pkl`` at once; at the end, tell how many."""
+    reader.spill = None  # each round's crossings become a chunk file
+    n_chunks = 0
     type_info: dict = {}
+
+    def spill(chunk) -> None:
+        nonlocal n_chunks
+        with open(result.with_name(f"{result.name}.{n_chunks}.pkl"), "wb") as fh:
+            pickle.dump(chunk, fh, protocol=pickle.HIGHEST_PROTOCOL)
+        n_chunks += 1
+
     try:
         while True:
             final, types = conn.recv()
             type_info = type_info if types is None else types
             reader.poll(final=final)
             if reader.parts:
-                chunks.append(build(reader.result(), type_info))
+                spill(build(reader.result(), type_info))
                 reader.parts.clear()
             if final:
-                with open(result, "wb") as fh:
-                    pickle.dump(finish_tables(chunks or [build(reader.result(), type_info)]),
-                                fh, protocol=pickle.HIGHEST_PROTOCOL)
-                conn.send(("done", _private_mb()))
+                if not n_chunks:  # no crossing at all: the empty tables
+                    spill(build(reader.result(), type_info))
+                conn.send(("done", _private_mb(), n_chunks))
                 return
             conn.send(("count", reader.count))
     except EOFError:  # the parent went away
@@ -796,13 +809,15 @@ CROSSING_COLUMNS = ["bump_id", "lane_index", "vehicle_id", "vtype_id", "vclass",
 
 def finish_tables(chunks: list[tuple[pd.DataFrame, pd.DataFrame]]
                   ) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Concatenate chunk tables; sort crossings by (bump, lane, time, vehicle) and axles by
-    (bump, lane, time); ``crossing_index`` links each axle to its crossing's row."""
+    """Concatenate chunk tables (emptying ``chunks``); sort crossings by (bump, lane, time,
+    vehicle) and axles by (bump, lane, time); ``crossing_index`` links each axle to its
+    crossing's row."""
     dropped = sum(c.attrs.get("dropped_unclassified", 0) for c, _ in chunks)
     offsets = np.cumsum([0] + [len(c) for c, _ in chunks])
     cr = pd.concat([c for c, _ in chunks], ignore_index=True)
     ax = pd.concat([a.assign(crossing=a["crossing"] + o) for (_, a), o in zip(chunks, offsets)],
                    ignore_index=True)
+    chunks.clear()  # the caller's list too: the chunks are freed before the sorted copies
     n = len(cr)
     order = np.lexsort((cr["vehicle_id"].to_numpy().astype(str), cr["time_s"].to_numpy(),
                         cr["lane_index"].to_numpy(), cr["bump_id"].to_numpy().astype(str))
