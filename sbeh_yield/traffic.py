@@ -17,16 +17,18 @@ Time base: SUMO's instant loops and FCD; SUMO's E1 loops report the same entry o
 The records are parsed incrementally while SUMO runs (:func:`parse_records`: vectorized over
 the bytes, quote positions and Arrow casts, 0.06 s for a day's 9 MB where a regular
 expression took 0.3 s). Finished crossings go to a scratch file; the tables are built once,
-after SUMO has closed. For periods of two hours or more a forked child (no imports: it
-shares the parent's pages; about 18 MB of its own, the same for an hour and a day) parses and
-builds chunk tables on the second core while SUMO steps, writing each to a file at once; the
-caller joins them after SUMO has closed.
+after SUMO has closed and its freed heap has gone back to the system, so the peak memory does
+not grow with the period. For periods of two hours or more a forked child (no imports: it
+shares the parent's pages; about 33 MB of its own for a day) parses and builds the tables on
+the second core while SUMO steps, and the caller only unpickles them. (Writing each round's
+chunk tables to a file and joining them in the caller was measured: the child's own memory
+fell to 18 MB, the caller's peak rose by 10 MB, above an hour's.)
 
 Speed (``benchmarks/traffic.py``, the district scenario, best of 7 on a 2-core VM): SUMO's
-own XML writer for the instant loops costs the plain ``sumo`` binary about 8-9 % of a day
+own XML writer for the instant loops costs the plain ``sumo`` binary about 7-9 % of a day
 (4 % more instructions, ``MSInstantInductLoop::write`` formatting about 30,000 instructions
 a record, 65,000 records a day; its CSV and Parquet writers cost more). The traffic layer
-adds about 2-6 % over the binary writing the same loops: libsumo's stepping, and about
+adds about 2-10 % over the binary writing the same loops: libsumo's stepping, and about
 0.1 s a day of Python in the caller (0.4 s when parsing in process).
 """
 
@@ -67,7 +69,7 @@ POLL_BYTES = 1 << 18
 #: of at least ``PARALLEL_MIN_PERIOD_S`` [s]; it parses rounds of ``COLLECTOR_POLL_BYTES``.
 PARALLEL_COLLECTOR = True
 PARALLEL_MIN_PERIOD_S = 2 * 3600.0
-COLLECTOR_POLL_BYTES = 1 << 18
+COLLECTOR_POLL_BYTES = 1 << 20  # 256 KB: 0.75 s of child CPU a day, 1 MB: 0.47 s, same memory
 #: Axles beyond the last record (vehicle left the network on the bump) move at least this [m/s].
 MIN_EXTRAPOLATION_SPEED_MPS = 0.1
 
@@ -236,17 +238,15 @@ class _ForkCollector:
     SUMO steps (libsumo keeps the GIL during ``simulationStep``: a thread would not overlap).
 
     A fork shares the parent's modules and data (no imports, little private memory); it is
-    made before ``libsumo.start``, so no SUMO thread exists yet. Commands go down a pipe; each
-    round's chunk tables go to a pickle file at once (the child's memory does not grow with
-    the period), which the caller joins after SUMO has closed; an error comes back as the
-    exception itself.
+    made before ``libsumo.start``, so no SUMO thread exists yet. Commands go down a pipe; the
+    tables come back in a pickle file, an error as the exception itself.
     """
 
     def __init__(self, reader: "InstantReader", build: Callable, work: Path):
         import multiprocessing
 
         ctx = multiprocessing.get_context("fork")
-        self.result = work / "collector.chunk"  # + ".<n>.pkl"
+        self.result = work / "collector.tables.pkl"
         self.conn, child = ctx.Pipe()
         self.proc = ctx.Process(target=_collector_child, args=(child, reader, build, self.result),
                                 daemon=True)
@@ -308,14 +308,9 @@ class _ForkCollector:
             raise self.error
         if msg is None or msg[0] != "done":
             return None
-        self.private_mb, n_chunks = msg[1], msg[2]
-        chunks = []
-        for i in range(n_chunks):
-            path = self.result.with_name(f"{self.result.name}.{i}.pkl")
-            with open(path, "rb") as fh:
-                chunks.append(pickle.load(fh))
-            path.unlink()
-        return finish_tables(chunks)
+        self.private_mb = msg[1]
+        with open(self.result, "rb") as fh:
+            return pickle.load(fh)
 
     def close(self) -> None:
         self.conn.close()
@@ -345,30 +340,23 @@ def _private_mb() -> float | None:
 
 
 def _collector_child(conn, reader: "InstantReader", build: Callable, result: Path) -> None:
-    """The forked collector: parse and build a chunk of tables per command, each written to
-    ``<result>.<n>.pkl`` at once; at the end, tell how many."""
-    reader.spill = None  # each round's crossings become a chunk file
-    n_chunks = 0
+    """The forked collector: parse and build a chunk of tables per command, all at the end."""
+    reader.spill = None  # the child's memory holds its finished chunks
+    chunks: list[tuple[pd.DataFrame, pd.DataFrame]] = []
     type_info: dict = {}
-
-    def spill(chunk) -> None:
-        nonlocal n_chunks
-        with open(result.with_name(f"{result.name}.{n_chunks}.pkl"), "wb") as fh:
-            pickle.dump(chunk, fh, protocol=pickle.HIGHEST_PROTOCOL)
-        n_chunks += 1
-
     try:
         while True:
             final, types = conn.recv()
             type_info = type_info if types is None else types
             reader.poll(final=final)
             if reader.parts:
-                spill(build(reader.result(), type_info))
+                chunks.append(build(reader.result(), type_info))
                 reader.parts.clear()
             if final:
-                if not n_chunks:  # no crossing at all: the empty tables
-                    spill(build(reader.result(), type_info))
-                conn.send(("done", _private_mb(), n_chunks))
+                with open(result, "wb") as fh:
+                    pickle.dump(finish_tables(chunks or [build(reader.result(), type_info)]),
+                                fh, protocol=pickle.HIGHEST_PROTOCOL)
+                conn.send(("done", _private_mb()))
                 return
             conn.send(("count", reader.count))
     except EOFError:  # the parent went away
@@ -809,15 +797,13 @@ CROSSING_COLUMNS = ["bump_id", "lane_index", "vehicle_id", "vtype_id", "vclass",
 
 def finish_tables(chunks: list[tuple[pd.DataFrame, pd.DataFrame]]
                   ) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Concatenate chunk tables (emptying ``chunks``); sort crossings by (bump, lane, time,
-    vehicle) and axles by (bump, lane, time); ``crossing_index`` links each axle to its
-    crossing's row."""
+    """Concatenate chunk tables; sort crossings by (bump, lane, time, vehicle) and axles by
+    (bump, lane, time); ``crossing_index`` links each axle to its crossing's row."""
     dropped = sum(c.attrs.get("dropped_unclassified", 0) for c, _ in chunks)
     offsets = np.cumsum([0] + [len(c) for c, _ in chunks])
     cr = pd.concat([c for c, _ in chunks], ignore_index=True)
     ax = pd.concat([a.assign(crossing=a["crossing"] + o) for (_, a), o in zip(chunks, offsets)],
                    ignore_index=True)
-    chunks.clear()  # the caller's list too: the chunks are freed before the sorted copies
     n = len(cr)
     order = np.lexsort((cr["vehicle_id"].to_numpy().astype(str), cr["time_s"].to_numpy(),
                         cr["lane_index"].to_numpy(), cr["bump_id"].to_numpy().astype(str))
