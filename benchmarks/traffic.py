@@ -10,8 +10,8 @@ detector output costs, ``detector_output_ratio``) and (c) ``sbeh_yield.traffic.r
 (libsumo, the instant loops, parsing, per-axle times, masses), each in a fresh process,
 interleaved, and reports the ratio of the fastest wall times and each process's peak resident
 memory (``ru_maxrss`` of the child; ``total_memory_mb`` adds the collector's private
-memory). The network preparation is cached before timing. Target: ``overhead_ratio`` <= 1.10 and the day's peak
-memory no more than the hour's. Wall times on a shared machine are noisy; ``cpu_ratio``
+memory). The network preparation is cached before timing. Target: ``overhead_ratio`` <= 1.10
+and the day's peak memory no more than the hour's. Wall times on a shared machine are noisy; ``cpu_ratio``
 compares CPU times and ``--instructions`` adds the ratio of instructions executed (valgrind
 callgrind), which load cannot disturb. For periods of two hours or more the traffic layer
 parses in a forked child while SUMO steps (``collector_*``: its CPU time, its private memory
@@ -24,7 +24,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import shutil
 import subprocess
 import sys
 import tempfile
@@ -109,59 +108,69 @@ def bench(scenario: str, seed: int, repeat: int, instructions: tuple[str, ...] =
           inline: bool = False) -> dict:
     from sbeh_yield import netprep
     from sbeh_yield.scenario import load_scenario
-    from sbeh_yield.traffic import sumo_args, write_detectors
+    from sbeh_yield.traffic import write_detectors
 
     sc = load_scenario(scenario)
     prepared = netprep.prepare(sc)  # warm the cache outside the timings
-    scratch = Path(tempfile.mkdtemp(prefix="sbeh-bench-"))
-    # the same instant loops the traffic layer puts in, written by the plain binary
-    detectors = write_detectors(prepared.detectors, scratch / "detectors.add.xml",
-                                scratch / "instant.xml")
     if inline:  # the children inherit it: parse in process, no collector
         os.environ["SBEH_YIELD_COLLECTOR"] = "inline"
     result = {"scenario": sc.name, "seed": seed, "repeat": repeat,
               "collector": "inline" if inline else "auto", "periods": {}}
-    for name, (begin, end) in PERIODS.items():
-        # sumo's own wall time includes loading the network and routes, as does ours
-        sumo_cmd = [netprep.sumo_binary("sumo"), *sumo_args(sc, prepared, seed, begin, end)[1:]]
-        det_cmd = [sumo_cmd[0], *sumo_args(sc, prepared, seed, begin, end, (detectors,))[1:]]
-        sumo_runs, det_runs, runs = [], [], []
-        for _ in range(repeat):  # interleaved, so background load hits all alike
-            w_s, rss_s, _, cpu_s = _run_measured(sumo_cmd)
-            sumo_runs.append((w_s, rss_s, cpu_s))
-            det_runs.append(_run_measured(det_cmd)[0])
-            wall, rss, out, _ = _run_measured([sys.executable, __file__, "--child", scenario,
-                                            str(begin), str(end), str(seed)])
-            info = json.loads(out.strip().splitlines()[-1])
-            runs.append((info["wall_s"], rss, info))
-        t_sumo, rss_sumo, cpu_sumo = min(sumo_runs)
-        cpu_sumo = min(r[2] for r in sumo_runs)
-        cpu_ours = min(r[2]["cpu_s"] for r in runs)
-        t_ours, rss_ours, info = min(runs, key=lambda r: r[0])
-        t_det = min(det_runs)
-        private = info.get("helper_private_mb", 0.0)
-        result["periods"][name] = {
-            "begin_s": begin, "end_s": end, "sumo_wall_s": round(t_sumo, 3),
-            "traffic_wall_s": round(t_ours, 3), "overhead_ratio": round(t_ours / t_sumo, 3),
-            "sumo_cpu_s": round(cpu_sumo, 3), "traffic_cpu_s": round(cpu_ours, 3),
-            "cpu_ratio": round(cpu_ours / cpu_sumo, 3),
-            "sumo_with_detectors_wall_s": round(t_det, 3),
-            "detector_output_ratio": round(t_det / t_sumo, 3),
-            "overhead_ratio_vs_sumo_with_detectors": round(t_ours / t_det, 3),
-            "peak_rss_mb": round(rss_ours, 1), "sumo_peak_rss_mb": round(rss_sumo, 1),
-            "total_memory_mb": round(rss_ours + private, 1),
-            "collector_peak_rss_mb": round(info.get("helper_peak_rss_mb", 0.0), 1),
-            "collector_cpu_s": round(info.get("helper_cpu_s", 0.0), 3),
-            "collector_private_mb": round(info.get("helper_private_mb", 0.0), 1),
-            "crossings": info["crossings"], "axles": info["axles"],
-            "vehicles_inserted": info["vehicles_inserted"]}
-        if name in instructions:
-            result["periods"][name].update(instruction_ratio(scenario, seed, begin, end,
-                                                             sumo_cmd))
-    shutil.rmtree(scratch, ignore_errors=True)
+    with tempfile.TemporaryDirectory(prefix="sbeh-bench-") as scratch:
+        # the same instant loops the traffic layer puts in, written by the plain binary
+        detectors = write_detectors(prepared.detectors, Path(scratch) / "detectors.add.xml",
+                                    Path(scratch) / "instant.xml")
+        for name, (begin, end) in PERIODS.items():
+            result["periods"][name] = _bench_period(sc, prepared, scenario, seed, repeat,
+                                                    begin, end, detectors,
+                                                    name in instructions)
     result["overhead_ratio"] = {k: v["overhead_ratio"] for k, v in result["periods"].items()}
     result["peak_rss_mb"] = {k: v["peak_rss_mb"] for k, v in result["periods"].items()}
     return result
+
+
+def _bench_period(sc, prepared, scenario: str, seed: int, repeat: int, begin: float,
+                  end: float, detectors: Path, instructions: bool) -> dict:
+    """One period: the three commands interleaved ``repeat`` times; the fastest of each."""
+    from sbeh_yield import netprep
+    from sbeh_yield.traffic import sumo_args
+
+    # sumo's own wall time includes loading the network and routes, as does ours
+    sumo_cmd = [netprep.sumo_binary("sumo"), *sumo_args(sc, prepared, seed, begin, end)[1:]]
+    det_cmd = [sumo_cmd[0], *sumo_args(sc, prepared, seed, begin, end, (detectors,))[1:]]
+    sumo_runs, det_runs, runs = [], [], []
+    for _ in range(repeat):  # interleaved, so background load hits all alike
+        w_s, rss_s, _, cpu_s = _run_measured(sumo_cmd)
+        sumo_runs.append((w_s, rss_s, cpu_s))
+        det_runs.append(_run_measured(det_cmd)[0])
+        wall, rss, out, _ = _run_measured([sys.executable, __file__, "--child", scenario,
+                                           str(begin), str(end), str(seed)])
+        info = json.loads(out.strip().splitlines()[-1])
+        runs.append((info["wall_s"], rss, info))
+    t_sumo, rss_sumo, cpu_sumo = min(sumo_runs)
+    cpu_sumo = min(r[2] for r in sumo_runs)
+    cpu_ours = min(r[2]["cpu_s"] for r in runs)
+    t_ours, rss_ours, info = min(runs, key=lambda r: r[0])
+    t_det = min(det_runs)
+    private = info.get("helper_private_mb", 0.0)
+    period = {
+        "begin_s": begin, "end_s": end, "sumo_wall_s": round(t_sumo, 3),
+        "traffic_wall_s": round(t_ours, 3), "overhead_ratio": round(t_ours / t_sumo, 3),
+        "sumo_cpu_s": round(cpu_sumo, 3), "traffic_cpu_s": round(cpu_ours, 3),
+        "cpu_ratio": round(cpu_ours / cpu_sumo, 3),
+        "sumo_with_detectors_wall_s": round(t_det, 3),
+        "detector_output_ratio": round(t_det / t_sumo, 3),
+        "overhead_ratio_vs_sumo_with_detectors": round(t_ours / t_det, 3),
+        "peak_rss_mb": round(rss_ours, 1), "sumo_peak_rss_mb": round(rss_sumo, 1),
+        "total_memory_mb": round(rss_ours + private, 1),
+        "collector_peak_rss_mb": round(info.get("helper_peak_rss_mb", 0.0), 1),
+        "collector_cpu_s": round(info.get("helper_cpu_s", 0.0), 3),
+        "collector_private_mb": round(private, 1),
+        "crossings": info["crossings"], "axles": info["axles"],
+        "vehicles_inserted": info["vehicles_inserted"]}
+    if instructions:
+        period.update(instruction_ratio(scenario, seed, begin, end, sumo_cmd))
+    return period
 
 
 def main() -> None:
