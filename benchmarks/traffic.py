@@ -10,10 +10,12 @@ detector output costs, ``detector_output_ratio``) and (c) ``sbeh_yield.traffic.r
 (libsumo, the instant loops, parsing, per-axle times, masses), each in a fresh process,
 interleaved, and reports the ratio of the fastest wall times and each process's peak resident
 memory (``ru_maxrss`` of the child; ``total_memory_mb`` adds the collector's private
-memory). The network preparation is cached before timing. Target: ``overhead_ratio`` <= 1.10
-and the day's peak memory no more than the hour's. Wall times on a shared machine are noisy; ``cpu_ratio``
-compares CPU times and ``--instructions`` adds the ratio of instructions executed (valgrind
-callgrind), which load cannot disturb. For periods of two hours or more the traffic layer
+memory); ``*_median_paired`` is the median, over the rounds, of the ratio within a round (a
+check on the fastest-of ratio when the machine's speed drifts). The network preparation is
+cached before timing. Target: ``overhead_ratio`` <= 1.10 and the day's peak memory no more
+than the hour's. Wall times on a shared machine are noisy; ``cpu_ratio`` compares CPU times
+and ``--instructions`` adds the ratio of instructions executed (valgrind callgrind), which
+load cannot disturb. For periods of two hours or more the traffic layer
 parses in a forked child while SUMO steps (``collector_*``: its CPU time, its private memory
 and its RSS including the pages it shares with the parent; none of it is in
 ``peak_rss_mb``/``cpu_ratio``); ``--inline`` keeps the parse in process for every period.
@@ -24,6 +26,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -153,13 +156,18 @@ def _bench_period(sc, prepared, scenario: str, seed: int, repeat: int, begin: fl
     t_ours, rss_ours, info = min(runs, key=lambda r: r[0])
     t_det = min(det_runs)
     private = info.get("helper_private_mb", 0.0)
+    # the median of the ratios within a round: robust to drift in the machine's speed
+    paired = statistics.median(r[0] / s[0] for r, s in zip(runs, sumo_runs))
+    paired_det = statistics.median(d / s[0] for d, s in zip(det_runs, sumo_runs))
     period = {
         "begin_s": begin, "end_s": end, "sumo_wall_s": round(t_sumo, 3),
         "traffic_wall_s": round(t_ours, 3), "overhead_ratio": round(t_ours / t_sumo, 3),
+        "overhead_ratio_median_paired": round(paired, 3),
         "sumo_cpu_s": round(cpu_sumo, 3), "traffic_cpu_s": round(cpu_ours, 3),
         "cpu_ratio": round(cpu_ours / cpu_sumo, 3),
         "sumo_with_detectors_wall_s": round(t_det, 3),
         "detector_output_ratio": round(t_det / t_sumo, 3),
+        "detector_output_ratio_median_paired": round(paired_det, 3),
         "overhead_ratio_vs_sumo_with_detectors": round(t_ours / t_det, 3),
         "peak_rss_mb": round(rss_ours, 1), "sumo_peak_rss_mb": round(rss_sumo, 1),
         "total_memory_mb": round(rss_ours + private, 1),
@@ -199,9 +207,12 @@ def main() -> None:
     print(f"scenario {res['scenario']} (seed {res['seed']}, best of {res['repeat']})")
     for name, p in res["periods"].items():
         print(f"  {name:>4}: sumo {p['sumo_wall_s']:7.2f} s, traffic layer "
-              f"{p['traffic_wall_s']:7.2f} s, ratio {p['overhead_ratio']:.3f} (CPU "
+              f"{p['traffic_wall_s']:7.2f} s, ratio {p['overhead_ratio']:.3f} (median of the "
+              f"rounds' ratios {p['overhead_ratio_median_paired']:.3f}; CPU "
               f"{p['cpu_ratio']:.3f}); sumo writing the same instant loops "
-              f"{p['sumo_with_detectors_wall_s']:.2f} s (ratio {p['detector_output_ratio']:.3f}; "
+              f"{p['sumo_with_detectors_wall_s']:.2f} s (ratio "
+              f"{p['detector_output_ratio']:.3f}, median "
+              f"{p['detector_output_ratio_median_paired']:.3f}; "
               f"traffic layer over it {p['overhead_ratio_vs_sumo_with_detectors']:.3f}); peak RSS "
               f"{p['peak_rss_mb']:.0f} MB + collector {p['collector_private_mb']:.0f} MB "
               f"private ({p['collector_peak_rss_mb']:.0f} MB RSS with shared pages) "
