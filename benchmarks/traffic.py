@@ -6,7 +6,9 @@
 For a one-hour period (the morning peak, 07:00-08:00, from an empty network) and a full
 day, it runs (a) ``sumo`` on the prepared network (bumps split in, no detectors, no Python)
 (b) the same ``sumo`` writing the instant loops the traffic layer uses (what SUMO's own
-detector output costs, ``detector_output_ratio``) and (c) ``sbeh_yield.traffic.run_traffic``
+detector output costs, ``detector_output_ratio``), (b') libsumo alone writing them (start, one
+``simulationStep`` to the end, close: what an in-process layer cannot beat,
+``overhead_ratio_vs_libsumo_with_detectors``) and (c) ``sbeh_yield.traffic.run_traffic``
 (libsumo, the instant loops, parsing, per-axle times, masses), each in a fresh process,
 interleaved, and reports the ratio of the fastest wall times and each process's peak resident
 memory (``ru_maxrss`` of the child; ``total_memory_mb`` adds the collector's private
@@ -64,6 +66,25 @@ def _child_traffic(scenario: str, begin: float, end: float, seed: int, run: bool
                       "vehicles_inserted": res.vehicles_inserted}))
 
 
+def _child_libsumo(scenario: str, begin: float, end: float, seed: int, detectors: str) -> None:
+    """libsumo alone writing the same instant loops (no sbeh-yield code in the timing): print
+    its wall time as JSON. What the traffic layer cannot be faster than."""
+    import libsumo
+
+    from sbeh_yield import netprep
+    from sbeh_yield.scenario import load_scenario
+    from sbeh_yield.traffic import sumo_args
+
+    sc = load_scenario(scenario)
+    args = sumo_args(sc, netprep.prepare(sc), seed, begin, end, (Path(detectors),))
+    netprep.sumo_home()  # as the traffic layer does
+    t0 = time.perf_counter()
+    libsumo.start(args)
+    libsumo.simulationStep(end)
+    libsumo.close()
+    print(json.dumps({"wall_s": time.perf_counter() - t0}))
+
+
 def _run_measured(cmd: list[str]) -> tuple[float, float, str, float]:
     """Wall time [s], peak RSS [MB], stdout and CPU time [s] of one child process."""
     t0 = time.perf_counter()
@@ -96,15 +117,22 @@ def _instructions(cmd: list[str]) -> tuple[int, int]:
     return own, sum(int(n) for pid, n in found if pid != first.group(1))
 
 
-def instruction_ratio(scenario: str, seed: int, begin: float, end: float, sumo_cmd) -> dict:
+def instruction_ratio(scenario: str, seed: int, begin: float, end: float, sumo_cmd,
+                      det_cmd) -> dict:
     """Instructions of the traffic layer's run (a child minus its import-and-load baseline)
-    over those of the plain ``sumo`` binary for the same period; the collector's apart."""
+    over those of the plain ``sumo`` binary for the same period, and of the binary writing the
+    same instant loops (``detector_instruction_ratio``); the collector's apart."""
     child = [sys.executable, __file__, "--child", scenario, str(begin), str(end), str(seed)]
     ours, collector = _instructions(child)
     ours -= _instructions([*child, "--no-run"])[0]
     plain = _instructions(sumo_cmd)[0]
+    with_det = _instructions(det_cmd)[0]
+    # the collector is killed once it has sent its tables, usually before valgrind reports it
     return {"traffic_instructions": ours, "sumo_instructions": plain,
-            "collector_instructions": collector, "instruction_ratio": round(ours / plain, 3)}
+            "sumo_with_detectors_instructions": with_det,
+            "collector_instructions": collector or None,
+            "instruction_ratio": round(ours / plain, 3),
+            "detector_instruction_ratio": round(with_det / plain, 3)}
 
 
 def bench(scenario: str, seed: int, repeat: int, instructions: tuple[str, ...] = (),
@@ -141,11 +169,14 @@ def _bench_period(sc, prepared, scenario: str, seed: int, repeat: int, begin: fl
     # sumo's own wall time includes loading the network and routes, as does ours
     sumo_cmd = [netprep.sumo_binary("sumo"), *sumo_args(sc, prepared, seed, begin, end)[1:]]
     det_cmd = [sumo_cmd[0], *sumo_args(sc, prepared, seed, begin, end, (detectors,))[1:]]
-    sumo_runs, det_runs, runs = [], [], []
+    lib_cmd = [sys.executable, __file__, "--child-libsumo", scenario, str(begin), str(end),
+               str(seed), str(detectors)]
+    sumo_runs, det_runs, lib_runs, runs = [], [], [], []
     for _ in range(repeat):  # interleaved, so background load hits all alike
         w_s, rss_s, _, cpu_s = _run_measured(sumo_cmd)
         sumo_runs.append((w_s, rss_s, cpu_s))
         det_runs.append(_run_measured(det_cmd)[0])
+        lib_runs.append(json.loads(_run_measured(lib_cmd)[2].strip().splitlines()[-1])["wall_s"])
         wall, rss, out, _ = _run_measured([sys.executable, __file__, "--child", scenario,
                                            str(begin), str(end), str(seed)])
         info = json.loads(out.strip().splitlines()[-1])
@@ -154,7 +185,7 @@ def _bench_period(sc, prepared, scenario: str, seed: int, repeat: int, begin: fl
     cpu_sumo = min(r[2] for r in sumo_runs)
     cpu_ours = min(r[2]["cpu_s"] for r in runs)
     t_ours, rss_ours, info = min(runs, key=lambda r: r[0])
-    t_det = min(det_runs)
+    t_det, t_lib = min(det_runs), min(lib_runs)
     private = info.get("helper_private_mb", 0.0)
     # the median of the ratios within a round: robust to drift in the machine's speed
     paired = statistics.median(r[0] / s[0] for r, s in zip(runs, sumo_runs))
@@ -169,6 +200,8 @@ def _bench_period(sc, prepared, scenario: str, seed: int, repeat: int, begin: fl
         "detector_output_ratio": round(t_det / t_sumo, 3),
         "detector_output_ratio_median_paired": round(paired_det, 3),
         "overhead_ratio_vs_sumo_with_detectors": round(t_ours / t_det, 3),
+        "libsumo_with_detectors_wall_s": round(t_lib, 3),
+        "overhead_ratio_vs_libsumo_with_detectors": round(t_ours / t_lib, 3),
         "peak_rss_mb": round(rss_ours, 1), "sumo_peak_rss_mb": round(rss_sumo, 1),
         "total_memory_mb": round(rss_ours + private, 1),
         "collector_peak_rss_mb": round(info.get("helper_peak_rss_mb", 0.0), 1),
@@ -177,11 +210,15 @@ def _bench_period(sc, prepared, scenario: str, seed: int, repeat: int, begin: fl
         "crossings": info["crossings"], "axles": info["axles"],
         "vehicles_inserted": info["vehicles_inserted"]}
     if instructions:
-        period.update(instruction_ratio(scenario, seed, begin, end, sumo_cmd))
+        period.update(instruction_ratio(scenario, seed, begin, end, sumo_cmd, det_cmd))
     return period
 
 
 def main() -> None:
+    if len(sys.argv) > 1 and sys.argv[1] == "--child-libsumo":
+        _child_libsumo(sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), int(sys.argv[5]),
+                       sys.argv[6])
+        return
     if len(sys.argv) > 1 and sys.argv[1] == "--child":
         _child_traffic(sys.argv[2], float(sys.argv[3]), float(sys.argv[4]), int(sys.argv[5]),
                        run="--no-run" not in sys.argv)
@@ -213,15 +250,18 @@ def main() -> None:
               f"{p['sumo_with_detectors_wall_s']:.2f} s (ratio "
               f"{p['detector_output_ratio']:.3f}, median "
               f"{p['detector_output_ratio_median_paired']:.3f}; "
-              f"traffic layer over it {p['overhead_ratio_vs_sumo_with_detectors']:.3f}); peak RSS "
+              f"traffic layer over it {p['overhead_ratio_vs_sumo_with_detectors']:.3f}); libsumo "
+              f"alone writing them {p['libsumo_with_detectors_wall_s']:.2f} s (traffic layer "
+              f"over it {p['overhead_ratio_vs_libsumo_with_detectors']:.3f}); peak RSS "
               f"{p['peak_rss_mb']:.0f} MB + collector {p['collector_private_mb']:.0f} MB "
               f"private ({p['collector_peak_rss_mb']:.0f} MB RSS with shared pages) "
               f"(sumo {p['sumo_peak_rss_mb']:.0f} MB); "
               f"{p['crossings']} crossings")
         if "instruction_ratio" in p:
-            print(f"        instructions: ratio {p['instruction_ratio']:.3f} "
+            print(f"        instructions: ratio {p['instruction_ratio']:.3f} (sumo writing the "
+                  f"loops {p['detector_instruction_ratio']:.3f}) "
                   f"({p['traffic_instructions']:.3e} vs sumo {p['sumo_instructions']:.3e}; "
-                  f"collector {p['collector_instructions']:.3e})")
+                  f"collector {p['collector_instructions'] or float('nan'):.3e})")
 
 
 if __name__ == "__main__":

@@ -24,12 +24,12 @@ the second core while SUMO steps, and the caller only unpickles them. (Writing e
 chunk tables to a file and joining them in the caller was measured: the child's own memory
 fell to 18 MB, the caller's peak rose by 10 MB, above an hour's.)
 
-Speed (``benchmarks/traffic.py``, the district scenario, 2-core VM): SUMO's own XML writer
-for the instant loops costs the plain ``sumo`` binary 4-16 % of a day's wall time (4 % more
-instructions, about 31,000 a record, 65,000 records a day; its CSV writer costs more, and
-1.28's Parquet output keeps one detector's rows only). The traffic layer takes as long as
-libsumo writing the same loops with no Python at all (0.97-1.05 of the binary writing them);
-its own work is about 0.1 s a day in the caller (0.4 s more when parsing in process).
+Speed (``benchmarks/traffic.py``, the district scenario, 2-core VM): a day takes 1.035 of the
+plain ``sumo`` binary's instructions, less than the binary writing the same instant loops
+(1.054: SUMO's XML writer, about 31,000 instructions a record, 65,000 records a day; its CSV
+writer costs more, and 1.28's Parquet output keeps one detector's rows only). Wall times on
+that VM: 1.07-1.20 of plain SUMO, libsumo's own being a few % above the binary's. The layer's
+own work is about 0.1 s a day in the caller (0.4 s more when parsing in process).
 """
 
 from __future__ import annotations
