@@ -99,6 +99,12 @@ def _run_measured(cmd: list[str]) -> tuple[float, float, str, float]:
     return wall, usage.ru_maxrss / 1024.0, out, usage.ru_utime + usage.ru_stime
 
 
+def _child_json(cmd: list[str]) -> tuple[dict, float]:
+    """The JSON object a benchmark child prints last, and the child's peak RSS [MB]."""
+    _, rss, out, _ = _run_measured(cmd)
+    return json.loads(out.strip().splitlines()[-1]), rss
+
+
 def _instructions(cmd: list[str]) -> tuple[int, int]:
     """Instructions executed by ``cmd`` under valgrind's callgrind (deterministic, load-proof):
     by the process itself and by its forked children (the collector), summed."""
@@ -127,7 +133,7 @@ def instruction_ratio(scenario: str, seed: int, begin: float, end: float, sumo_c
     ours -= _instructions([*child, "--no-run"])[0]
     plain = _instructions(sumo_cmd)[0]
     with_det = _instructions(det_cmd)[0]
-    # the collector is killed once it has sent its tables, usually before valgrind reports it
+    # None when valgrind printed no count for the collector: close() kills it if still exiting
     return {"traffic_instructions": ours, "sumo_instructions": plain,
             "sumo_with_detectors_instructions": with_det,
             "collector_instructions": collector or None,
@@ -176,10 +182,9 @@ def _bench_period(sc, prepared, scenario: str, seed: int, repeat: int, begin: fl
         w_s, rss_s, _, cpu_s = _run_measured(sumo_cmd)
         sumo_runs.append((w_s, rss_s, cpu_s))
         det_runs.append(_run_measured(det_cmd)[0])
-        lib_runs.append(json.loads(_run_measured(lib_cmd)[2].strip().splitlines()[-1])["wall_s"])
-        wall, rss, out, _ = _run_measured([sys.executable, __file__, "--child", scenario,
-                                           str(begin), str(end), str(seed)])
-        info = json.loads(out.strip().splitlines()[-1])
+        lib_runs.append(_child_json(lib_cmd)[0]["wall_s"])
+        info, rss = _child_json([sys.executable, __file__, "--child", scenario, str(begin),
+                                 str(end), str(seed)])
         runs.append((info["wall_s"], rss, info))
     t_sumo, rss_sumo, cpu_sumo = min(sumo_runs)
     cpu_sumo = min(r[2] for r in sumo_runs)

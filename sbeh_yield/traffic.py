@@ -27,9 +27,10 @@ fell to 18 MB, the caller's peak rose by 10 MB, above an hour's.)
 Speed (``benchmarks/traffic.py``, the district scenario, 2-core VM): a day takes 1.035 of the
 plain ``sumo`` binary's instructions, less than the binary writing the same instant loops
 (1.054: SUMO's XML writer, about 31,000 instructions a record, 65,000 records a day; its CSV
-writer costs more, and 1.28's Parquet output keeps one detector's rows only). Wall times on
-that VM: 1.07-1.20 of plain SUMO, libsumo's own being a few % above the binary's. The layer's
-own work is about 0.1 s a day in the caller (0.4 s more when parsing in process).
+writer costs more, and 1.28's Parquet output into the one shared file keeps one detector's
+rows). Wall times on that VM: 1.07-1.20 of plain SUMO, libsumo's own being a few % above the
+binary's. The layer's own work is about 0.1 s a day in the caller (0.4 s more when parsing in
+process).
 """
 
 from __future__ import annotations
