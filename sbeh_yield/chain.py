@@ -153,6 +153,21 @@ class ModelChain:
             self._label(tables[name])
         return tables
 
+    def warm_up(self) -> None:
+        """Run every step once on one made-up car axle on the first bump, results discarded:
+        numba loads the compiled kernels (0.5-1 s the first time in a process) and the steps'
+        modules are imported. The traffic layer calls it while SUMO runs in a forked child."""
+        if not self.designs:
+            return
+        bump = next(iter(self.designs))
+        axle = pd.DataFrame({"bump_id": [bump], "lane_index": [0], "vehicle_id": ["warm-up"],
+                             "class_key": ["car"], "axle_index": [0], "time_s": [0.0],
+                             "speed_mps": [4.0], "axle_load_kg": [700.0],
+                             "axle_model": ["car-front"]})
+        harvested = self.harvest(axle, source="warm-up axle")
+        harvested.insert(0, "seed", 0)
+        self.size(self.budgets(harvested, 0.0, 3600.0, seeds=[0])["hourly"])
+
     def _label(self, df: pd.DataFrame) -> None:
         """Put the labels (and ``design``) after ``seed`` (in place)."""
         at = 1 if "seed" in df.columns else 0

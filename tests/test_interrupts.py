@@ -79,3 +79,40 @@ def test_kill_9_then_resume_gives_the_reports_of_a_clean_run(tmp_path):
     for f in sorted(clean.glob("*.parquet")):
         pd.testing.assert_frame_equal(pd.read_parquet(out / f.name), pd.read_parquet(f), check_exact=True)
     assert [p for p in out.rglob("*") if p.name.endswith(".part")] == []
+
+
+def _forked_children(pid: int) -> list[int]:
+    """Children of ``pid`` that are forks of it (same command line), from /proc."""
+    def cmdline(p):
+        with open(f"/proc/{p}/cmdline", "rb") as fh:
+            return fh.read()
+
+    try:
+        with open(f"/proc/{pid}/task/{pid}/children") as fh:
+            kids = [int(x) for x in fh.read().split()]
+        return [k for k in kids if cmdline(k) == cmdline(pid)]
+    except OSError:
+        return []
+
+
+def test_sigterm_during_a_forked_sumo_leaves_no_sumo_behind(tmp_path):
+    out = tmp_path / "out"
+    proc = _start(out, "--seeds", "1", end_s="86400")  # one unit: SUMO steps in a forked child
+    t0, kids = time.monotonic(), []
+    while time.monotonic() - t0 < 120 and not kids and proc.poll() is None:
+        kids = _forked_children(proc.pid)
+        time.sleep(0.1)
+    assert kids and proc.poll() is None
+    time.sleep(0.5)
+    proc.send_signal(signal.SIGTERM)
+    try:
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+    assert proc.returncode == 130, err
+    assert err.strip().endswith("sbeh-yield: interrupted") and "Traceback" not in err
+    time.sleep(0.3)
+    assert not any(os.path.exists(f"/proc/{k}") and open(f"/proc/{k}/stat").read().split()[2] != "Z"
+                   for k in kids)
+    assert not (out / "axles.parquet").exists()

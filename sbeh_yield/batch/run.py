@@ -30,7 +30,6 @@ from sbeh_yield.batch.store import PARTS, UnitStore, pending
 from sbeh_yield.batch.units import Unit, plan_units, unit_inputs, unit_key
 from sbeh_yield.budgets import energy as budget
 from sbeh_yield.budgets.annual import annual_budget
-from sbeh_yield.budgets.assessment import assess
 from sbeh_yield.chain import ModelChain, bump_designs, check_drive
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import code_digest, file_digest, text_digest
@@ -102,7 +101,8 @@ def run_unit(unit, progress: Callable[[float, int], None] | None = None,
     day_type = daytypes.load_day_types(scenario)[unit.day_type]
     chain = ModelChain(bump_designs(scenario.bumps, unit.design), unit.drive,
                        labels={"day_type": unit.day_type}, label_design=True)
-    crossings, axles, stats = _traffic(unit, scenario, day_type, progress, traffic_store)
+    crossings, axles, stats = _traffic(unit, scenario, day_type, progress, traffic_store,
+                                       while_waiting=chain.warm_up)
     cr = crossings.copy()
     cr.insert(0, "seed", unit.seed)
     cr.insert(1, "day_type", unit.day_type)
@@ -138,8 +138,10 @@ def _scenario(scenario_dir):
     return scenario
 
 
-def _traffic(unit, scenario, day_type, progress, traffic_store) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
-    """The unit's crossings and axles: from the traffic store, or SUMO (then kept there)."""
+def _traffic(unit, scenario, day_type, progress, traffic_store, while_waiting=None
+             ) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
+    """The unit's crossings and axles: from the traffic store, or SUMO (then kept there;
+    ``while_waiting``: see :func:`sbeh_yield.traffic.layer.run_traffic`)."""
     from sbeh_yield.traffic.layer import run_traffic
 
     folder = None if traffic_store is None else Path(traffic_store) / "traffic" / traffic_key(unit, scenario, day_type)
@@ -149,7 +151,8 @@ def _traffic(unit, scenario, day_type, progress, traffic_store) -> tuple[pd.Data
         return tables[0], tables[1], {**stats, "traffic_reused": True}
     with tempfile.TemporaryDirectory(prefix="sbeh-unit-") as work:
         sc = daytypes.scenario_for(scenario, day_type, Path(work))
-        traffic = run_traffic(sc, unit.seed, progress=progress, begin_s=unit.begin_s, end_s=unit.end_s)
+        traffic = run_traffic(sc, unit.seed, progress=progress, begin_s=unit.begin_s, end_s=unit.end_s,
+                              while_waiting=while_waiting)
     stats = {**{k: v for k, v in traffic.stats.items() if k not in ("crossings", "axles")},
              "vehicles_inserted": traffic.vehicles_inserted, "teleports": traffic.teleports,
              "traffic_wall_s": traffic.wall_s, "traffic": traffic.stats, "sumo_log": traffic.sumo_log.summary()}
@@ -259,6 +262,8 @@ def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
                 on_unit(done, len(units), unit, stats)
         tables = combine(st, units, all_types)
         stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
+    from sbeh_yield.budgets.assessment import assess  # numba (sizing): loaded while SUMO ran
+
     first = sets[choices[0]]
     assessed, notes = assess(tables["axles"], tables["hourly"], tables["daily"], begin_s=begin, end_s=end,
                              drive=drive, designs={d.name: d for s in sets.values() for d in s.values()},

@@ -9,6 +9,10 @@ between them is an explicit option:
 - ``collector``: a forked collector parsing the detector output on the second core while SUMO
   steps (:class:`sbeh_yield.traffic.layer._ForkCollector`); without one the
   :class:`~sbeh_yield.traffic.layer.InstantReader` parses in process, every ``poll_bytes``;
+- ``fork``: libsumo steps in a forked copy of this process (same library, same arguments, no
+  TraCI socket) while this one parses the output as it grows and, first, prepares what comes
+  after SUMO (``while_waiting``: the traffic layer loads the harvest's numba kernels there);
+  libsumo holds the GIL while it steps, so a thread could not overlap with it;
 - ``emission_classes``: also return each vehicle type's emission class.
 
 SUMO's warnings and errors go to a scratch ``--error-log`` (``--no-warnings false``: the option
@@ -154,8 +158,9 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
              sources: Sources, detectors: pd.DataFrame | None = None,
              extra_args: Iterable[str] = (), end_early: bool = False, collector=None,
              poll_bytes: int = 0, emission_classes: bool = False, chunk_s: float = CHUNK_S,
-             progress: Callable[[float, int], None] | None = None) -> SumoRun:
-    """Run SUMO (libsumo, in process) over ``[begin_s, end_s)`` and read its detector output.
+             progress: Callable[[float, int], None] | None = None, fork: bool = False,
+             while_waiting: Callable[[], None] | None = None) -> SumoRun:
+    """Run SUMO (libsumo) over ``[begin_s, end_s)`` and read its detector output.
 
     Parameters
     ----------
@@ -164,7 +169,7 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
     begin_s, end_s : float
         The simulated period [s].
     reader : InstantReader
-        Parses the instant-loop output (in process, or in the collector).
+        Parses the instant-loop output (in this process, or in the collector).
     work : Path
         Scratch folder (the SUMO log and captured stderr go there).
     sources : Sources
@@ -176,69 +181,52 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
     end_early : bool
         Stop when SUMO expects no more vehicles.
     collector : _ForkCollector, optional
-        Forked before this call (no SUMO thread may exist at the fork).
+        Forked before this call (no SUMO thread may exist at the fork); SUMO runs in process.
     poll_bytes : int
-        In-process parsing: a round once this many bytes [B] of output are new.
+        Parsing in this process: a round once this many bytes [B] of output are new.
     emission_classes : bool
         Also return ``vtype_id -> emission class``.
     chunk_s : float
         Simulated seconds [s] between parsing rounds and ``progress(sim_time_s, crossings)``.
+    fork : bool
+        Run libsumo in a forked child (:func:`_run_forked`) while this process parses the
+        output as it grows and first calls ``while_waiting`` (what comes after SUMO and does
+        not need its results: loading the numba kernels). libsumo keeps the GIL while it
+        steps, so only a second process overlaps with it. Not with a ``collector``.
+    while_waiting : callable, optional
+        With ``fork``: called once while SUMO runs; an exception it raises is ignored (what
+        it prepares is done again, and fails again, where it is needed).
 
     Raises
     ------
     InputError
         SUMO could not load or run the scenario (one line: file, item, SUMO's message).
     """
-    import libsumo
-
     from sbeh_yield.traffic import netprep
 
     err_log = work / "sumo.error.log"
     args = [*args, *extra_args, "--no-warnings", "false", "--error-log", str(err_log),
             "--log", str(work / "sumo.all.log")]
     netprep.sumo_home()
-    type_info: dict[str, tuple[str, float]] = {}
-    eclass: dict[str, str] = {}
+    session = _Session(args, float(begin_s), float(end_s), float(chunk_s), end_early, detectors,
+                       emission_classes, err_log, work / "sumo.stderr", sources)
     tables = records = None
-    quiet = _Quiet(work / "sumo.stderr")
     try:
-        try:
-            with quiet:
-                libsumo.start(args)
-        except Exception as err:  # libsumo's TraCIException / FatalTraCIError
-            raise sumo_error(err, _read_log(err_log), sources, when="loading") from None
-        try:
-            t = begin_s
-            while t < end_s and (collector is None or collector.error is None):
-                t = min(t + chunk_s, end_s)
-                with quiet:
-                    libsumo.simulationStep(t)  # a forked collector parses meanwhile
-                _update_types(libsumo, type_info)
+        if fork and collector is None:
+            type_info, eclass, stats = _run_forked(session, reader, poll_bytes, progress,
+                                                   while_waiting)
+        else:
+            def chunk(t: float, type_info: dict) -> None:
                 if collector is None:
                     reader.poll(min_bytes=poll_bytes)
                 else:
                     collector.submit(False, type_info)
                 if progress is not None:
                     progress(t, reader.count if collector is None else collector.count)
-                if end_early and libsumo.simulation.getMinExpectedNumber() <= 0:
-                    break
-            _update_types(libsumo, type_info)
-            stats = _accounting(libsumo, detectors)
-            if emission_classes:
-                eclass = {tid: libsumo.vehicletype.getEmissionClass(tid)
-                          for tid in libsumo.vehicletype.getIDList()}
-        except Exception as err:
-            if not _from_sumo(err):
-                raise
-            failed = (err, f"t = {_sumo_time(libsumo):g} s")
-        else:
-            failed = None
-        finally:
-            with quiet:
-                libsumo.close()  # flushes the output and the log
-        if failed is not None:  # the log, flushed at close, often holds the cause
-            raise sumo_error(failed[0], _read_log(err_log), sources, when=failed[1]) from None
-        _release_freed_memory()  # what SUMO freed at close: room for the tables
+
+            type_info, eclass, stats = session.run(
+                chunk, stop=None if collector is None else lambda: collector.error is not None)
+            _release_freed_memory()  # what SUMO freed at close: room for the tables
         if collector is not None:
             collector.submit(True, type_info)
             tables = collector.finish()  # raises what the child raised; None if it died
@@ -252,6 +240,134 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
     stats["sumo_warnings"], stats["sumo_errors"] = log.warnings, log.errors
     return SumoRun(records, tables, type_info, eclass, stats, log,
                    None if collector is None else collector.private_mb)
+
+
+@dataclass(frozen=True)
+class _Session:
+    """One libsumo session: start, step the period in chunks, count, close (in this process
+    or in a forked child); SUMO's errors come out as :class:`InputError`."""
+
+    args: list
+    begin_s: float
+    end_s: float
+    chunk_s: float
+    end_early: bool
+    detectors: pd.DataFrame | None
+    emission_classes: bool
+    err_log: Path
+    stderr_file: Path
+    sources: Sources
+
+    def run(self, on_chunk: Callable[[float, dict], None],
+            stop: Callable[[], bool] | None = None) -> tuple[dict, dict, dict]:
+        """``(type_info, emission_classes, stats)``; ``on_chunk(t, type_info)`` after each chunk."""
+        import libsumo
+
+        type_info: dict[str, tuple[str, float]] = {}
+        eclass: dict[str, str] = {}
+        quiet = _Quiet(self.stderr_file)
+        try:
+            with quiet:
+                libsumo.start(self.args)
+        except Exception as err:  # libsumo's TraCIException / FatalTraCIError
+            raise sumo_error(err, _read_log(self.err_log), self.sources, when="loading") from None
+        try:
+            t = self.begin_s
+            while t < self.end_s and (stop is None or not stop()):
+                t = min(t + self.chunk_s, self.end_s)
+                with quiet:
+                    libsumo.simulationStep(t)
+                _update_types(libsumo, type_info)
+                on_chunk(t, type_info)
+                if self.end_early and libsumo.simulation.getMinExpectedNumber() <= 0:
+                    break
+            _update_types(libsumo, type_info)
+            stats = _accounting(libsumo, self.detectors)
+            if self.emission_classes:
+                eclass = {tid: libsumo.vehicletype.getEmissionClass(tid)
+                          for tid in libsumo.vehicletype.getIDList()}
+        except Exception as err:
+            if not _from_sumo(err):
+                raise
+            failed = (err, f"t = {_sumo_time(libsumo):g} s")
+        else:
+            failed = None
+        finally:
+            with quiet:
+                libsumo.close()  # flushes the output and the log
+        if failed is not None:  # the log, flushed at close, often holds the cause
+            raise sumo_error(failed[0], _read_log(self.err_log), self.sources,
+                             when=failed[1]) from None
+        return type_info, eclass, stats
+
+
+#: Seconds between looks at the output while a forked SUMO runs.
+FORK_POLL_S = 0.05
+
+
+def _run_forked(session: _Session, reader, poll_bytes: int,
+                progress: Callable[[float, int], None] | None,
+                while_waiting: Callable[[], None] | None) -> tuple[dict, dict, dict]:
+    """:meth:`_Session.run` in a forked child; meanwhile ``while_waiting()``, then parse the
+    output as it grows. Raises what the child raised; a child that dies without a result
+    (killed, out of memory, a crash inside SUMO) is a RuntimeError with its exit code."""
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("fork")
+    recv, send = ctx.Pipe(duplex=False)
+    sys.stdout.flush()
+    sys.stderr.flush()  # the child flushes the buffers it inherits when it ends
+    proc = ctx.Process(target=_session_child, args=(send, session), daemon=True,
+                       name="sbeh-yield-sumo")
+    proc.start()
+    send.close()
+    try:
+        if while_waiting is not None:
+            try:
+                while_waiting()
+            except Exception:  # only a head start: the real step does it again and says why
+                pass
+        while True:
+            if not recv.poll(FORK_POLL_S):
+                reader.poll(min_bytes=poll_bytes)
+                continue
+            try:
+                kind, value = recv.recv()
+            except EOFError:
+                break
+            if kind == "done":
+                return value
+            if kind == "error":
+                raise value
+            reader.poll(min_bytes=poll_bytes)
+            if progress is not None:
+                progress(value, reader.count)
+        proc.join()
+        raise RuntimeError(f"the SUMO process ended without a result (exit code {proc.exitcode})")
+    finally:
+        recv.close()
+        if proc.is_alive():
+            proc.kill()
+        proc.join()
+
+
+def _session_child(conn, session: _Session) -> None:
+    """The forked SUMO: run the session, send each chunk's time and the result (or the error)."""
+    import signal
+
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # the parent kills it; no Python handler
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the parent, which ends it
+    try:
+        result = session.run(lambda t, _types: conn.send(("chunk", t)))
+    except BaseException as err:
+        try:
+            conn.send(("error", err))
+        except Exception:  # not picklable: its text
+            conn.send(("error", RuntimeError(f"{type(err).__name__}: {err}")))
+    else:
+        conn.send(("done", result))
+    finally:
+        conn.close()
 
 
 def _sumo_time(libsumo) -> float:

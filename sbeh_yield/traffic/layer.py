@@ -67,6 +67,9 @@ POLL_BYTES = 1 << 18
 PARALLEL_COLLECTOR = True
 PARALLEL_MIN_PERIOD_S = 2 * 3600.0
 COLLECTOR_POLL_BYTES = 1 << 20  # 256 KB: 0.75 s of child CPU a day, 1 MB: 0.47 s, same memory
+#: Periods without a collector: libsumo steps in a forked copy of the process while this one
+#: parses the output and loads what the harvest needs (:func:`sbeh_yield.traffic.driver.run_sumo`).
+FORK_SUMO = True
 #: Axles beyond the last record (vehicle left the network on the bump) move at least this [m/s].
 MIN_EXTRAPOLATION_SPEED_MPS = 0.1
 
@@ -127,7 +130,8 @@ def sumo_args(scenario, prepared, seed: int, begin_s: float, end_s: float,
 
 def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] | None = None,
                 begin_s: float | None = None, end_s: float | None = None, classes=None,
-                e1_file: Path | None = None, cache_dir: Path | None = None) -> TrafficResult:
+                e1_file: Path | None = None, cache_dir: Path | None = None,
+                while_waiting: Callable[[], None] | None = None) -> TrafficResult:
     """Simulate ``scenario`` with ``seed`` and return every crossing and axle.
 
     Parameters
@@ -144,6 +148,9 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
         Vehicle classes (default: :func:`sbeh_yield.inputs.vehicles.load_vehicle_classes`).
     e1_file : Path, optional
         Also put an E1 induction loop at every detector and write its output here (for tests).
+    while_waiting : callable, optional
+        Called once while SUMO runs, when SUMO runs in a forked copy of this process
+        (:data:`FORK_SUMO`; the batch loads the harvest's kernels there); its errors are ignored.
 
     Notes
     -----
@@ -176,7 +183,8 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
         run = driver.run_sumo(args, begin, end, reader=reader, work=work,
                               sources=driver.Sources.of(scenario), detectors=prepared.detectors,
                               collector=collector, poll_bytes=POLL_BYTES, chunk_s=CHUNK_S,
-                              progress=progress)
+                              progress=progress, fork=collector is None and _fork_sumo(),
+                              while_waiting=while_waiting)
     finally:
         shutil.rmtree(work, ignore_errors=True)
     tables = run.tables
@@ -301,6 +309,16 @@ class _ForkCollector:
         if self.proc.is_alive():
             self.proc.kill()
         self.proc.join()
+
+
+def _fork_sumo() -> bool:
+    """Whether libsumo steps in a forked child (:data:`FORK_SUMO`, fork is safe, not inside
+    a pool worker: ``SBEH_YIELD_COLLECTOR=inline`` or a daemonic process, which cannot fork
+    one of its own)."""
+    import multiprocessing
+
+    return (FORK_SUMO and os.environ.get("SBEH_YIELD_COLLECTOR") != "inline"
+            and not multiprocessing.current_process().daemon and _fork_is_safe())
 
 
 def _fork_is_safe() -> bool:

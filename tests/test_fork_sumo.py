@@ -1,0 +1,99 @@
+"""libsumo stepping in a forked copy of the process (traffic/driver.py ``fork``): the same
+traffic as stepping in this process, the waiting work really overlaps, a SUMO error is still
+one InputError line, and a child that dies is a clear error, with no child left behind."""
+
+from __future__ import annotations
+
+import multiprocessing
+import os
+import signal
+import time
+
+import pandas as pd
+import pytest
+
+from sbeh_yield.errors import InputError
+from sbeh_yield.inputs.scenario import load_scenario
+from sbeh_yield.traffic import driver, layer
+from traffic_fixtures import make_road
+
+
+@pytest.fixture()
+def road(tmp_path, monkeypatch):
+    monkeypatch.setenv("SBEH_YIELD_CACHE", str(tmp_path / "cache"))
+    monkeypatch.delenv("SBEH_YIELD_COLLECTOR", raising=False)
+    return load_scenario(make_road(tmp_path / "road", vph=900, end_s=500, sim_end_s=600))
+
+
+def _forks(monkeypatch) -> list[bool]:
+    """Record the ``fork`` argument of every run_sumo call."""
+    seen, real = [], driver.run_sumo
+
+    def spy(*a, **kw):
+        seen.append(kw.get("fork", False))
+        return real(*a, **kw)
+
+    monkeypatch.setattr(driver, "run_sumo", spy)
+    return seen
+
+
+def test_forked_sumo_gives_the_same_traffic_as_in_process(road, monkeypatch):
+    seen = _forks(monkeypatch)
+    forked = layer.run_traffic(road, 3)
+    monkeypatch.setattr(layer, "FORK_SUMO", False)
+    inline = layer.run_traffic(road, 3)
+    assert seen == [True, False]
+    assert len(forked.crossings) > 20
+    pd.testing.assert_frame_equal(forked.crossings, inline.crossings)
+    pd.testing.assert_frame_equal(forked.axles, inline.axles)
+    keep = ("vehicles_loaded", "vehicles_inserted", "vehicles_running_at_end", "teleports",
+            "vehicles_on_bump_lanes_at_end", "end_s_reached")
+    assert {k: forked.stats[k] for k in keep} == {k: inline.stats[k] for k in keep}
+    assert forked.sumo_log.counts == inline.sumo_log.counts
+
+
+def test_waiting_work_runs_while_sumo_steps_and_its_errors_are_ignored(road):
+    calls = []
+
+    def wait():
+        kids = multiprocessing.active_children()
+        calls.append([k.name for k in kids])
+        raise ValueError("only a head start")
+
+    res = layer.run_traffic(road, 1, while_waiting=wait)
+    assert calls == [["sbeh-yield-sumo"]]  # SUMO was running in its child meanwhile
+    assert len(res.crossings) > 0
+    assert multiprocessing.active_children() == []
+
+
+def test_sumo_error_in_the_child_is_one_input_error(road, tmp_path):
+    (road.dir / "late.rou.xml").write_text(
+        '<routes><vehicle id="late" type="nosuch" depart="300"><route edges="ab bc"/>'
+        '</vehicle></routes>')
+    toml = road.toml_path.read_text().replace('routes = ["road.rou.xml"]',
+                                              'routes = ["road.rou.xml", "late.rou.xml"]')
+    road.toml_path.write_text(toml)
+    with pytest.raises(InputError) as err:
+        layer.run_traffic(load_scenario(road.dir), 1)
+    text = str(err.value)
+    assert len(text.splitlines()) == 1 and "late.rou.xml" in text and "'nosuch'" in text, text
+    assert multiprocessing.active_children() == []
+
+
+def test_a_child_that_dies_is_a_clear_error(road):
+    def kill_sumo():
+        for kid in multiprocessing.active_children():
+            os.kill(kid.pid, signal.SIGKILL)
+        time.sleep(0.2)
+
+    with pytest.raises(RuntimeError, match=r"SUMO process ended without a result \(exit code -9\)"):
+        layer.run_traffic(road, 1, while_waiting=kill_sumo)
+    assert multiprocessing.active_children() == []
+
+
+def test_no_fork_inside_a_pool_worker(monkeypatch):
+    monkeypatch.setenv("SBEH_YIELD_COLLECTOR", "inline")  # what the pool initializer sets
+    assert not layer._fork_sumo()
+    monkeypatch.delenv("SBEH_YIELD_COLLECTOR")
+    monkeypatch.setattr(layer, "FORK_SUMO", False)
+    assert not layer._fork_sumo()
