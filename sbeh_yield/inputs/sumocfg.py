@@ -34,6 +34,7 @@ from __future__ import annotations
 
 import functools
 import gzip
+import json
 import os
 import subprocess
 import tempfile
@@ -118,14 +119,38 @@ class SumoConfig:
 def sumo_template() -> tuple[dict[str, OptionSpec], dict[str, str]]:
     """Every option of the installed ``sumo`` (``sumo --save-template``) and its synonyms.
 
-    Returns ``({name: OptionSpec}, {synonym or name: name})``.
+    Returns ``({name: OptionSpec}, {synonym or name: name})``. Kept in the cache folder as
+    JSON, keyed by the binary's path, size and modification time (0.05 s a run otherwise).
     """
     from sbeh_yield import sumo as installed
+    from sbeh_yield.hashing import text_digest
 
     installed.sumo_home()
+    binary = Path(installed.sumo_binary("sumo"))
+    st = binary.stat()
+    kept = installed.cache_root() / (
+        f"sumo-template-{text_digest(f'{binary.resolve()}|{st.st_size}|{st.st_mtime_ns}')[:16]}.json")
+    try:
+        specs_raw, names = json.loads(kept.read_text())
+        return {k: OptionSpec(k, *v) for k, v in specs_raw.items()}, names
+    except (OSError, ValueError, TypeError):
+        pass
+    specs, names = _saved_template(binary)
+    try:
+        from sbeh_yield.output.parquet import atomic_path
+
+        with atomic_path(kept) as tmp:
+            tmp.write_text(json.dumps([{k: [v.type, v.section] for k, v in specs.items()}, names]))
+    except OSError:  # the cache is only a shortcut
+        pass
+    return specs, names
+
+
+def _saved_template(binary: Path) -> tuple[dict[str, OptionSpec], dict[str, str]]:
+    """``sumo --save-template`` read into ``({name: OptionSpec}, {synonym or name: name})``."""
     with tempfile.TemporaryDirectory(prefix="sbeh-sumocfg-") as tmp:
         path = Path(tmp) / "template.xml"
-        res = subprocess.run([installed.sumo_binary("sumo"), "--save-template", str(path)],
+        res = subprocess.run([str(binary), "--save-template", str(path)],
                              capture_output=True, text=True)
         if res.returncode != 0 or not path.is_file():  # pragma: no cover - a broken SUMO
             raise RuntimeError(f"sumo --save-template failed: {res.stderr.strip()}")
