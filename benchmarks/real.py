@@ -15,7 +15,11 @@ SUMO files copied into a scratch folder with the bump file of ``tests/data/real`
   less than wall time);
 - ``fixed_s``: the same ``sbeh-yield run`` on an empty period (``--end-s 1``) minus ``sumo``
   on that period (its network and route loading, which plain SUMO pays too): what a run costs
-  beyond SUMO whatever the traffic (target <= 1.0 s); ``fixed_raw_s`` without the subtraction.
+  beyond SUMO whatever the traffic (target <= 1.0 s); ``fixed_raw_s`` without the subtraction;
+- ``dependency_floor_s``: a fresh Python importing what every run needs (pandas, pyarrow's
+  Parquet writer, numba and one cached ``njit`` function called: numba's first use loads its
+  type registries and imports scipy.linalg for its BLAS check), measured in the same rounds;
+  ``fixed_beyond_floor_s`` = ``fixed_s`` - that: the fixed cost of sbeh-yield's own code.
 
 The commands are interleaved ``--repeat`` times; the fastest of each counts.
 """
@@ -51,6 +55,31 @@ def _measured(cmd: list[str], env: dict) -> tuple[float, float]:
     return wall, usage.ru_utime + usage.ru_stime
 
 
+#: A module with one cached numba function: its first call in a fresh process is numba's own
+#: start-up cost (what the harvest kernel and the storage model pay before their first call).
+FLOOR_MODULE = """import numba
+import pandas
+import pyarrow.parquet
+
+
+@numba.njit(cache=True)
+def one(x):
+    return x + 1.0
+
+
+one(1.0)
+"""
+
+
+def _floor_command(tmp: Path) -> list[str]:
+    """The dependency floor: a fresh Python importing pandas, pyarrow.parquet and numba's first use."""
+    mod = tmp / "sbeh_floor_probe.py"
+    mod.write_text(FLOOR_MODULE)
+    cmd = [sys.executable, str(mod)]
+    subprocess.run(cmd, check=True)  # compile into numba's cache once
+    return cmd
+
+
 def _commands(folder: Path, out: Path, end_s: float, seed: int) -> tuple[list, list]:
     """``sbeh-yield run`` and plain ``sumo`` for ``[0, end_s)``."""
     from sbeh_yield.inputs.scenario import load_scenario
@@ -75,7 +104,8 @@ def bench_scenario(name: str, repeat: int, seed: int = 1) -> dict:
         tmp = Path(tmp)
         env["SBEH_YIELD_CACHE"] = str(tmp / "cache")
         folder = build(name, tmp / name, end_s=PERIODS[name])
-        runs = {"run": [], "sumo": [], "empty_run": [], "empty_sumo": []}
+        runs = {"run": [], "sumo": [], "empty_run": [], "empty_sumo": [], "floor": []}
+        floor = _floor_command(tmp)
         for i in range(repeat):
             for key, end_s in (("", PERIODS[name]), ("empty_", EMPTY_END_S)):
                 out = tmp / f"out{i}{key}"
@@ -85,15 +115,18 @@ def bench_scenario(name: str, repeat: int, seed: int = 1) -> dict:
                     subprocess.run(["rm", "-rf", str(out)])
                 runs[f"{key}run"].append(_measured(run, env))
                 runs[f"{key}sumo"].append(_measured(sumo, env))
+            runs["floor"].append(_measured(floor, env))
     best = {k: (min(w for w, _ in v), min(c for _, c in v)) for k, v in runs.items()}
     (rw, rc), (sw, scpu) = best["run"], best["sumo"]
     (ew, ec), (esw, escpu) = best["empty_run"], best["empty_sumo"]
+    floor_w = best["floor"][0]
     return {"period_s": PERIODS[name], "seed": seed, "run_wall_s": round(rw, 3),
             "sumo_wall_s": round(sw, 3), "end_to_end_ratio": round(rw / sw, 3),
             "run_cpu_s": round(rc, 3), "sumo_cpu_s": round(scpu, 3),
             "cpu_ratio": round(rc / scpu, 3), "fixed_s": round(ew - esw, 3),
             "fixed_cpu_s": round(ec - escpu, 3), "fixed_raw_s": round(ew, 3),
-            "empty_sumo_wall_s": round(esw, 3)}
+            "empty_sumo_wall_s": round(esw, 3), "dependency_floor_s": round(floor_w, 3),
+            "fixed_beyond_floor_s": round(ew - esw - floor_w, 3)}
 
 
 def main() -> None:
@@ -121,7 +154,8 @@ def main() -> None:
         print(f"{name} ({r['period_s']:g} s): sbeh-yield run {r['run_wall_s']:.2f} s, sumo "
               f"{r['sumo_wall_s']:.2f} s, ratio {r['end_to_end_ratio']:.3f} (CPU "
               f"{r['cpu_ratio']:.3f}); fixed cost {r['fixed_s']:.2f} s (CPU "
-              f"{r['fixed_cpu_s']:.2f} s; raw {r['fixed_raw_s']:.2f} s)")
+              f"{r['fixed_cpu_s']:.2f} s; raw {r['fixed_raw_s']:.2f} s; dependency floor "
+              f"{r['dependency_floor_s']:.2f} s, beyond it {r['fixed_beyond_floor_s']:.2f} s)")
 
 
 if __name__ == "__main__":
