@@ -38,8 +38,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT / "tests"))
 
-#: Simulated period [s] per scenario (from 0; the scenarios start from an empty network).
-PERIODS = {"tavf-hamburg": 600.0, "bs3d": 3600.0, "cross": 3600.0}
+#: Simulated period [s] per scenario (from 0; the scenarios start from an empty network):
+#: tavf-hamburg over the period of its own run_simulation.sumocfg (0-1200 s); the game
+#: scenarios' configurations stop at 180 s (a game round), their demand runs an hour.
+PERIODS = {"tavf-hamburg": 1200.0, "bs3d": 3600.0, "cross": 3600.0}
 EMPTY_END_S = 1.0
 
 
@@ -133,6 +135,8 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--scenarios", nargs="*", default=list(PERIODS), choices=list(PERIODS))
     ap.add_argument("--repeat", type=int, default=1, help="rounds, interleaved; fastest counts")
+    ap.add_argument("--period-s", type=float, default=None,
+                    help="simulate [0, PERIOD_S) in every scenario instead of its own period")
     ap.add_argument("--json", action="store_true", help="print one JSON object")
     args = ap.parse_args()
     from real_fixtures import SHARED_REAL
@@ -142,6 +146,8 @@ def main() -> None:
         if name == "tavf-hamburg" and not (SHARED_REAL / name).is_dir():
             res["scenarios"][name] = {"skipped": f"{SHARED_REAL / name} not found"}
             continue
+        if args.period_s is not None:
+            PERIODS[name] = args.period_s
         res["scenarios"][name] = bench_scenario(name, args.repeat)
     res["load_average_after"] = os.getloadavg()[0]
     if args.json:
