@@ -22,6 +22,9 @@ from traffic_fixtures import make_road
 def road(tmp_path, monkeypatch):
     monkeypatch.setenv("SBEH_YIELD_CACHE", str(tmp_path / "cache"))
     monkeypatch.delenv("SBEH_YIELD_COLLECTOR", raising=False)
+    # earlier tests (Dask, thread pools) may leave an idle thread in this process, which makes
+    # _fork_is_safe say no; these tests are about the forked run itself
+    monkeypatch.setattr(layer, "_fork_is_safe", lambda: True)
     return load_scenario(make_road(tmp_path / "road", vph=900, end_s=500, sim_end_s=600))
 
 
@@ -89,6 +92,19 @@ def test_a_child_that_dies_is_a_clear_error(road):
     with pytest.raises(RuntimeError, match=r"SUMO process ended without a result \(exit code -9\)"):
         layer.run_traffic(road, 1, while_waiting=kill_sumo)
     assert multiprocessing.active_children() == []
+
+
+def test_no_fork_beside_another_thread():
+    import threading
+
+    stop = threading.Event()
+    t = threading.Thread(target=stop.wait)
+    t.start()
+    try:
+        assert not layer._fork_sumo()
+    finally:
+        stop.set()
+        t.join()
 
 
 def test_no_fork_inside_a_pool_worker(monkeypatch):
