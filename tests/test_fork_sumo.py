@@ -42,10 +42,12 @@ def _forks(monkeypatch) -> list[bool]:
 
 def test_forked_sumo_gives_the_same_traffic_as_in_process(road, monkeypatch):
     seen = _forks(monkeypatch)
-    forked = layer.run_traffic(road, 3)
+    forked = layer.run_traffic(road, 3, while_waiting=lambda: None)
+    plain = layer.run_traffic(road, 3)  # nothing to overlap: SUMO steps here
     monkeypatch.setattr(layer, "FORK_SUMO", False)
-    inline = layer.run_traffic(road, 3)
-    assert seen == [True, False]
+    inline = layer.run_traffic(road, 3, while_waiting=lambda: None)
+    assert seen == [True, False, False]
+    pd.testing.assert_frame_equal(plain.axles, inline.axles)
     assert len(forked.crossings) > 20
     pd.testing.assert_frame_equal(forked.crossings, inline.crossings)
     pd.testing.assert_frame_equal(forked.axles, inline.axles)
@@ -77,7 +79,7 @@ def test_sumo_error_in_the_child_is_one_input_error(road, tmp_path):
                                               'routes = ["road.rou.xml", "late.rou.xml"]')
     road.toml_path.write_text(toml)
     with pytest.raises(InputError) as err:
-        layer.run_traffic(load_scenario(road.dir), 1)
+        layer.run_traffic(load_scenario(road.dir), 1, while_waiting=lambda: None)
     text = str(err.value)
     assert len(text.splitlines()) == 1 and "late.rou.xml" in text and "'nosuch'" in text, text
     assert multiprocessing.active_children() == []

@@ -67,8 +67,9 @@ POLL_BYTES = 1 << 18
 PARALLEL_COLLECTOR = True
 PARALLEL_MIN_PERIOD_S = 2 * 3600.0
 COLLECTOR_POLL_BYTES = 1 << 20  # 256 KB: 0.75 s of child CPU a day, 1 MB: 0.47 s, same memory
-#: Periods without a collector: libsumo steps in a forked copy of the process while this one
-#: parses the output and loads what the harvest needs (:func:`sbeh_yield.traffic.driver.run_sumo`).
+#: Periods without a collector, with work to overlap (``run_traffic(while_waiting=...)``):
+#: libsumo steps in a forked copy of the process while this one does that work and parses the
+#: output (:func:`sbeh_yield.traffic.driver.run_sumo`).
 FORK_SUMO = True
 #: Axles beyond the last record (vehicle left the network on the bump) move at least this [m/s].
 MIN_EXTRAPOLATION_SPEED_MPS = 0.1
@@ -149,8 +150,9 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
     e1_file : Path, optional
         Also put an E1 induction loop at every detector and write its output here (for tests).
     while_waiting : callable, optional
-        Called once while SUMO runs, when SUMO runs in a forked copy of this process
-        (:data:`FORK_SUMO`; the batch loads the harvest's kernels there); its errors are ignored.
+        Work to do while SUMO runs (the batch loads the harvest's kernels there): libsumo then
+        steps in a forked copy of this process (:data:`FORK_SUMO`) and this is called once
+        meanwhile; its errors are ignored. Without it SUMO steps in this process.
 
     Notes
     -----
@@ -183,7 +185,8 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
         run = driver.run_sumo(args, begin, end, reader=reader, work=work,
                               sources=driver.Sources.of(scenario), detectors=prepared.detectors,
                               collector=collector, poll_bytes=POLL_BYTES, chunk_s=CHUNK_S,
-                              progress=progress, fork=collector is None and _fork_sumo(),
+                              progress=progress,
+                              fork=collector is None and while_waiting is not None and _fork_sumo(),
                               while_waiting=while_waiting)
     finally:
         shutil.rmtree(work, ignore_errors=True)
