@@ -174,7 +174,11 @@ def load_scenario(path: str | Path) -> Scenario:
     import sumolib  # heavy; only needed here
 
     try:
-        netobj = sumolib.net.readNet(str(net), withInternal=True)
+        # what the bump checks need: edges and lanes (internal edges are refused by their
+        # ':' id); no junction internals, connections or signal programs (half the read)
+        netobj = sumolib.net.readNet(str(net), withInternal=False, withConnections=False,
+                                     withPrograms=False, withFoes=False,
+                                     withPedestrianConnections=False)
     except Exception as err:  # sumolib raises assorted errors on bad files
         _parse_xml(net)  # a malformed file says so
         raise InputError(f"not a readable SUMO network ({type(err).__name__}: {err})",
