@@ -98,6 +98,11 @@ BOUNDS: dict[str, Bound] = {b.key: b for b in (
     _B("harvester.load_resistance_ohm", 1e-3, 1e6, "ohm", f"{_PAPER} Sec. 3.3: 10.5 ohm", warn_low=0.1, warn_high=1e4),
     _B("harvester.mechanical_damping_ratio", 0.0, 2.0, "1", f"{_PAPER} Sec. 3.1: 10 % structural damping; machine structures 0.01-0.2; above 1 the cover is overdamped, above 2 the kernel's fastest mode explodes (1e6 took 175 s for 18 axles)", warn_high=0.5),
     _B("electronics.power_electronics_efficiency", 0.05, 1.0, "1", "rectifier + buck-boost charge controllers 85-98 % (small-wind/PV charge controller datasheets)", warn_low=0.5),
+    # --- ratings of the generator and its converter ([ratings], docs/physics.md, Ratings) -------
+    _B("ratings.generator_max_speed_rpm", 100.0, 2e5, "rpm", "maxon EC 45 flat 50 W: 10,000 rpm (data/designs/paper-prototype.toml); small PM generators 1,000-6,000 rpm, high-speed micro machines to ~1e5 rpm", warn_low=500.0, warn_high=6e4),
+    _B("ratings.converter_max_voltage_v", 1.0, 2000.0, "V", "Victron SmartSolar MPPT 75/15: 75 V input; small-wind and PV charge controllers 50-250 V, string inverters 600-1500 V", warn_low=5.0, warn_high=1500.0),
+    _B("ratings.converter_max_current_a", 0.01, 2000.0, "A", "Victron SmartSolar MPPT 75/15: 15 A; charge controllers 5-100 A", warn_low=0.1, warn_high=200.0),
+    _B("ratings.converter_max_power_w", 0.1, 1e6, "W", "Victron SmartSolar MPPT 75/15: 440 W on 24 V; charge controllers 50 W-5 kW", warn_low=1.0, warn_high=1e5),
     _B("design.fastest_rate_per_s", 0.0, 2e4, "1/s", "kernel work cap: the RK4 step is 0.3 / fastest rate (harvest/kernel.py); the prototype's cover is 29 1/s, a car axle 84 1/s; 2e4 1/s bounds a 0.5 s crossing to ~3e4 steps"),
     # --- axle models (data/vehicles/*.toml: the quarter car doubled for an axle) -------------
     _B("axle.sprung_mass_kg", 20.0, 20000.0, "kg", "DESIGN.md: 300 kg car / 2500 kg bus per corner (x2 per axle); a motorcycle wheel ~100 kg; 20,000 lb = 9.1 t US single-axle limit (23 CFR 658.17)", warn_high=12000.0),
@@ -105,6 +110,8 @@ BOUNDS: dict[str, Bound] = {b.key: b for b in (
     _B("axle.suspension_stiffness_n_per_m", 2e3, 1e7, "N/m", "DESIGN.md: 16 kN/m car / 80 kN/m bus per corner; 1e6 N/m truck suspension (VBI_DC_v2019 'Truck_2')", warn_high=3e6),
     _B("axle.suspension_damping_ns_per_m", 10.0, 2e5, "N s/m", "DESIGN.md: 1 kN s/m car per corner; 1e4-2e4 N s/m truck axles (VBI_DC_v2019)", warn_high=5e4),
     _B("axle.tire_stiffness_n_per_m", 2e4, 2e7, "N/m", "DESIGN.md: 190 kN/m car tyre, 500 kN/m bus per corner; 3.5e6 N/m dual truck tyres per axle (VBI_DC_v2019)", warn_high=8e6),
+    _B("axle.tire_unloaded_radius_m", 0.15, 1.0, "m", "ISO 4000-1/ETRTO geometry R0 = rim / 2 + aspect x width: 145/70R12 car tyre 0.254 m, 120/70R17 motorcycle 0.300 m, 315/80R22.5 truck 0.538 m; 10-inch scooter wheels ~0.18 m, agricultural tyres to ~1 m", warn_low=0.2, warn_high=0.7),
+    _B("axle.contact_length_m", 0.0, 0.6, "m", "tyre footprints: cars 0.10-0.20 m, trucks and buses 0.2-0.3 m (data/tires.toml); 0 is the point follower; 0.6 m is a very soft agricultural tyre", warn_high=0.35),
     _B("axle.fastest_rate_per_s", 0.0, 2e4, "1/s", "kernel work cap, as design.fastest_rate_per_s (the axle's stiffest mode and its damping rate)"),
     # --- vehicles (data/vehicle_classes.toml, vType params) ------------------------------------
     _B("vehicle.mass_kg", 30.0, 150000.0, "kg", "a moped with rider ~100 kg; 80,000 lb = 36.3 t US gross (23 CFR 658.17), 40-44 t EU (Directive 96/53/EC), 60-76 t Nordic combinations; 150 t is a heavy-haul permit load", warn_high=80000.0),
@@ -164,7 +171,7 @@ def design_fastest_rate_per_s(design) -> float:
 
 def check_design(design, raw: dict, path: str | Path) -> None:
     """Every numeric field of a design file (``raw``: the parsed TOML) and its fastest rate."""
-    for section in ("cover", "profile", "harvester", "electronics"):
+    for section in ("cover", "profile", "harvester", "electronics", "ratings"):
         for key, value in (raw.get(section) or {}).items():
             name = f"{section}.{key}"
             if name in BOUNDS and isinstance(value, (int, float)) and not isinstance(value, bool):
@@ -187,6 +194,9 @@ def check_axle_model(model, path: str | Path) -> None:
     for key in ("sprung_mass_kg", "unsprung_mass_kg", "suspension_stiffness_n_per_m",
                 "suspension_damping_ns_per_m", "tire_stiffness_n_per_m"):
         check(f"axle.{key}", getattr(model, key), file=path, field=f"axle.{key}")
+    if getattr(model, "tire_unloaded_radius_m", 0.0) > 0.0:
+        check("axle.tire_unloaded_radius_m", model.tire_unloaded_radius_m, file=path,
+              field="axle.tire_unloaded_radius_m")
     check("axle.fastest_rate_per_s", axle_fastest_rate_per_s(model), file=path, field="axle (fastest rate)")
 
 

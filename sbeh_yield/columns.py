@@ -101,7 +101,9 @@ _var("road_speed_mps", "float64", "m/s", "counts mode: the file's road speed bef
 
 # --- per-axle harvest (kernel outputs) -----------------------------------------------------------
 _var("energy_j", "float64", "J", "electrical energy at the generator (back-EMF x current, over the crossing)")
-_var("energy_load_j", "float64", "J", "electrical energy into the external load, after the winding's resistance")
+_var("energy_load_j", "float64", "J", "electrical energy the converter takes from the load side, within its ratings")
+_var("clipped_energy_j", "float64", "J", "load-side energy beyond the converter's ratings, burnt in the brake resistor")
+_var("over_rating", "bool", None, "the generator speed passed a rating (shaft speed, voltage, current or power) in this crossing")
 _var("peak_power_w", "float64", "W", "largest instantaneous electrical power at the generator")
 _var("tire_work_j", "float64", "J", "work the tire did on the cover (the resource the harvester draws on)")
 _var("mechanical_loss_j", "float64", "J", "energy dissipated by the cover's mechanical damping")
@@ -118,7 +120,8 @@ _var("active_end_generator_speed_mps", "float64", "m/s", "generator rack speed a
 _var("hour_start_s", "float64", "s", "simulation-clock start of the hour")
 _var("duration_s", "float64", "s", "part of the hour (day) inside the simulated window")
 _var("energy_wh", "float64", "Wh", "electrical energy at the generator")
-_var("energy_load_wh", "float64", "Wh", "electrical energy into the load (after the winding)")
+_var("energy_load_wh", "float64", "Wh", "electrical energy the converter takes (after the winding, within its ratings)")
+_var("clipped_energy_wh", "float64", "Wh", "load-side energy beyond the ratings, burnt in the brake resistor")
 _var("energy_delivered_wh", "float64", "Wh", "energy a device can use: load energy x the design's power-electronics efficiency")
 _var("vehicles", "int64", "1", "vehicles that crossed (counted once per bump, in the hour of their first axle)")
 _var("axles", "int64", "1", "axle crossings")
@@ -129,6 +132,7 @@ _var("seeds", "int64", "1", "number of seeds the statistics are taken over")
 SUMMARY_STATS = (_stats("energy_wh", "Wh/d", "generator energy per simulated day")
                  + _stats("energy_load_wh", "Wh/d", "load energy per simulated day")
                  + _stats("energy_delivered_wh", "Wh/d", "delivered energy per simulated day")
+                 + _stats("clipped_energy_wh", "Wh/d", "energy clipped by the ratings per simulated day")
                  + _stats("vehicles", "1/d", "vehicles per simulated day"))
 _var("days_per_year", "float64", "d/a", "days of the year the day types run cover")
 ANNUAL_STATS = (_stats("energy_wh_per_year", "Wh/a", "generator energy per year")
@@ -311,16 +315,17 @@ TABLES: dict[str, Table] = {t.name: t for t in (
            "speed_mps", "axle_load_kg", "axle_model", "crossing_index", "design", "energy_j", "energy_load_j",
            "peak_power_w", "tire_work_j", "mechanical_loss_j", "impact_loss_j", "stored_start_j", "stored_end_j",
            "bottomed_out", "body_peak_accel_mps2", "active_time_s", "end_generator_speed_mps",
-           "active_end_generator_speed_mps")),
+           "active_end_generator_speed_mps", "clipped_energy_j", "over_rating")),
     Table("hourly", "one hour of one bump in one run",
           (*_RUN_KEYS, "day", "hour", "hour_start_s", "duration_s", "energy_wh", "energy_load_wh",
-           "energy_delivered_wh", "vehicles", "axles", "mean_power_w", "mean_delivered_power_w")),
+           "energy_delivered_wh", "clipped_energy_wh", "vehicles", "axles", "mean_power_w", "mean_delivered_power_w")),
     Table("daily", "one day of one bump in one run",
-          (*_RUN_KEYS, "day", "duration_s", "energy_wh", "energy_load_wh", "energy_delivered_wh", "vehicles", "axles",
+          (*_RUN_KEYS, "day", "duration_s", "energy_wh", "energy_load_wh", "energy_delivered_wh", "clipped_energy_wh",
+           "vehicles", "axles",
            "mean_power_w", "mean_delivered_power_w")),
     Table("classes", "one vehicle class at one bump on one day",
           (*_RUN_KEYS, "day", "class_key", "vehicles", "axles", "energy_wh", "energy_load_wh", "energy_delivered_wh",
-           "share")),
+           "clipped_energy_wh", "share")),
     Table("summary", "one bump (per day type and design): statistics across seeds of a simulated day",
           ("day_type", "design", "bump_id", "seeds", *SUMMARY_STATS)),
     Table("sizing", "one device at one bump in one run",
@@ -363,7 +368,7 @@ TABLES: dict[str, Table] = {t.name: t for t in (
                                                      f"cumulative_energy_delivered_wh_p{p}")))),
     Table("losses", "one day of one device at one bump: the energy from tire work to the device, stage by stage",
           ("design", "seed", "day_type", "bump_id", "device", "day", "tire_work_wh", "mechanical_loss_wh", "impact_loss_wh",
-           "cover_stored_change_wh", "winding_loss_wh", "power_electronics_loss_wh", "battery_spilled_wh",
+           "cover_stored_change_wh", "winding_loss_wh", "clipped_energy_wh", "power_electronics_loss_wh", "battery_spilled_wh",
            "battery_charge_loss_wh", "battery_self_discharge_wh", "battery_discharge_loss_wh",
            "battery_stored_change_wh", "used_wh", "unserved_load_wh", "residual_wh")),
     Table("bump_costs", "what one bump costs the traffic in the period",

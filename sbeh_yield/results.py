@@ -104,18 +104,23 @@ def bump_table(result: Result) -> pd.DataFrame:
     """
     daily = result.daily
     keys = [k for k in ("design", "day_type") if k in daily.columns] + ["bump_id"]
-    per_seed = daily.groupby(keys + ["seed"], sort=True).agg(
-        energy_wh=("energy_wh", "sum"), vehicles=("vehicles", "sum"), duration_s=("duration_s", "sum"))
+    clipped = daily["clipped_energy_wh"] if "clipped_energy_wh" in daily else pd.Series(0.0, index=daily.index)
+    per_seed = daily.assign(clipped_energy_wh=clipped).groupby(keys + ["seed"], sort=True).agg(
+        energy_wh=("energy_wh", "sum"), vehicles=("vehicles", "sum"), duration_s=("duration_s", "sum"),
+        energy_load_wh=("energy_load_wh", "sum"), clipped_energy_wh=("clipped_energy_wh", "sum"))
     days = per_seed["duration_s"].to_numpy() / 86400.0
     per_seed["kwh_per_day"] = per_seed["energy_wh"].to_numpy() / 1000.0 / days
     per_seed["vehicles_per_day"] = per_seed["vehicles"].to_numpy() / days
+    per_seed["clipped_kwh_per_day"] = per_seed["clipped_energy_wh"].to_numpy() / 1000.0 / days
+    per_seed["clipped_share"] = clipped_share(per_seed["energy_load_wh"], per_seed["clipped_energy_wh"])
     window = getattr(result, "window", None)
     if window is not None and len(window):
         w = window.set_index(keys + ["seed"])
         per_seed["kwh_in_window"] = per_seed["energy_wh"].to_numpy() / 1000.0
         per_seed["kwh_per_day"] = w["energy_wh_per_day_estimate"].reindex(per_seed.index).to_numpy() / 1000.0
         per_seed["vehicles_per_day"] = w["vehicles_per_day_estimate"].reindex(per_seed.index).to_numpy()
-    cols = ["kwh_per_day", "vehicles_per_day"] + (["kwh_in_window"] if "kwh_in_window" in per_seed else [])
+    cols = ["kwh_per_day", "vehicles_per_day", "clipped_kwh_per_day", "clipped_share"] + (
+        ["kwh_in_window"] if "kwh_in_window" in per_seed else [])
     means = per_seed.groupby(level=keys, sort=False)[cols].mean()
     order = daily[keys].drop_duplicates()
     means = means.reindex(pd.MultiIndex.from_frame(order) if len(keys) > 1 else pd.Index(order[keys[0]]))
@@ -130,6 +135,7 @@ def bump_table(result: Result) -> pd.DataFrame:
         out = dict(zip(keys, key))
         out.update(vehicles_per_day=row["vehicles_per_day"], kwh_per_day=row["kwh_per_day"],
                    mean_power_w=row["kwh_per_day"] * 1000.0 / 24.0,
+                   clipped_kwh_per_day=row["clipped_kwh_per_day"], clipped_share=row["clipped_share"],
                    **({"kwh_in_window": row["kwh_in_window"],
                        "profile": str(window["profile"].iloc[0])} if "kwh_in_window" in row else {}),
                    share_by_class=_top_classes(classes, key), runs=can_run.get(key if len(key) > 1 else key[0], "-"))
@@ -139,6 +145,20 @@ def bump_table(result: Result) -> pd.DataFrame:
         if col in table and table[col].nunique() <= 1:
             table = table.drop(columns=col)
     return table
+
+
+#: ``sbeh-yield run`` shows the energy the ratings clip at a bump where it is above this share.
+CLIPPED_SHOWN_SHARE = 0.01
+
+
+def clipped_share(load_wh, clipped_wh):
+    """Share of the load-side energy the ratings clip: ``clipped / (converter + clipped)`` (0 where none)."""
+    import numpy as np
+
+    load = np.asarray(load_wh, dtype=float)
+    clip = np.asarray(clipped_wh, dtype=float)
+    total = load + clip
+    return np.divide(clip, total, out=np.zeros_like(total), where=total > 0)
 
 
 def bump_table_json(table: pd.DataFrame) -> str:

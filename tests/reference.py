@@ -17,6 +17,17 @@ the force that keeps it there, ``F_tc = F_p + K_b x_b + C v_b`` (``C = C_b`` eng
 ``0 <= F_tc <= F_t``; it ends to the road below 0, to the cover above ``F_t``, at a corner, at a
 stop, or when the tire lifts off.
 
+Enveloping tire (docs/physics.md): a contact patch of length ``2a`` centred under the wheel,
+a uniform bed of radial springs ``K_u / 2a`` per metre, each pressed onto the higher of the road
+and the cover surface under it. The force is a plain integral over the patch: its integrand is
+linear between the points collected in ``patch_forces`` (corners, patch ends, where the cover
+crosses the road level and where the springs lose contact), so the trapezoid rule on those
+points is exact. The tire's clock starts when the patch's leading end reaches the cover.
+
+Ratings (docs/physics.md): the converter takes the load's power up to its current and power
+limits and nothing above its voltage limit, integrated as one more state; the rest of the load
+power is clipped (burnt in the brake resistor). The generator's dynamics do not change.
+
 Sign conventions (docs/physics.md): cover ``x_b`` positive down from the upper stop; vehicle
 heights ``y_s, y_u`` positive up from static equilibrium on the flat road.
 """
@@ -38,9 +49,9 @@ SAMPLES_PER_STEP = 16  # dense-output samples per step checked for events solve_
 EPS_X, EPS_V = 1e-12, 1e-10  # numerically-zero position [m] and speed [m/s] of event functions
 ZENO_V = 1e-4  # relative tire-cover speed [m/s] below which alternating contact becomes FLUSH
 
-# state vector
-YS, VS, YU, VU, XB, VB, W, EE, EM, WT = range(10)
-ATOL = np.array([1e-12, 1e-11, 1e-12, 1e-11, 1e-12, 1e-11, 1e-11, 1e-10, 1e-10, 1e-10])
+# state vector (EC: energy the converter takes within its ratings)
+YS, VS, YU, VU, XB, VB, W, EE, EM, WT, EC = range(11)
+ATOL = np.array([1e-12, 1e-11, 1e-12, 1e-11, 1e-12, 1e-11, 1e-11, 1e-10, 1e-10, 1e-10, 1e-10])
 
 ROAD, COVER = "road", "cover"
 FREE, TOP, BOTTOM = "free", "top", "bottom"
@@ -63,6 +74,18 @@ class Harvester:
     h: float
     load_share: float
     mmr: bool
+    w_speed: float = math.inf     # generator speed referred to the cover at the rated shaft speed [m/s]
+    w_voltage: float = math.inf   # ... at the converter's voltage limit [m/s]
+    w_current: float = math.inf   # ... at the converter's current limit [m/s]
+    p_max: float = math.inf       # converter power limit [W]
+
+    def converter_power(self, g: float) -> float:
+        """Power the converter takes at generator speed g [m/s]: the load's R_e I^2 with the
+        current held at its limit, capped at p_max, and 0 above the voltage limit."""
+        if g > self.w_voltage:
+            return 0.0
+        current_share = min(g, self.w_current)   # I / (I per unit speed)
+        return min(self.load_share * self.Ce * g * current_share, self.p_max)
 
     @property
     def Cb(self) -> float:
@@ -80,7 +103,9 @@ class Harvester:
                    Kb=design.spring_stiffness_n_per_m, Fp=design.preload_n, X=design.stroke_m,
                    Ce=design.electrical_damping_ns_per_m, Cm=design.mechanical_damping_ns_per_m,
                    l1=design.ramp_length_m, l2=design.top_length_m, h=design.height_m,
-                   load_share=design.load_share, mmr=(drive == "mmr"))
+                   load_share=design.load_share, mmr=(drive == "mmr"),
+                   w_speed=design.rated_speed_mps, w_voltage=design.voltage_limit_speed_mps,
+                   w_current=design.current_limit_speed_mps, p_max=design.converter_max_power_w)
 
 
 @dataclass(frozen=True)
@@ -92,6 +117,7 @@ class Axle:
     Ks: float
     Cs: float
     Ku: float
+    patch: float = 0.0   # contact length [m]; 0: point follower
 
     @property
     def d0(self) -> float:
@@ -101,7 +127,8 @@ class Axle:
     @classmethod
     def from_dict(cls, a: dict) -> "Axle":
         return cls(Ms=a["sprung_mass_kg"], Mu=a["unsprung_mass_kg"], Ks=a["suspension_stiffness_n_per_m"],
-                   Cs=a["suspension_damping_ns_per_m"], Ku=a["tire_stiffness_n_per_m"])
+                   Cs=a["suspension_damping_ns_per_m"], Ku=a["tire_stiffness_n_per_m"],
+                   patch=a.get("contact_length_m", 0.0))
 
 
 @dataclass
@@ -141,6 +168,8 @@ class Result:
     stored_end_j: float = 0.0
     bottomed_out: bool = False
     body_peak_accel_mps2: float = 0.0
+    clipped_energy_j: float = 0.0
+    over_rating: bool = False
     # diagnostics (not part of the compared outputs)
     active_time_s: float = 0.0
     end_generator_speed_mps: float = 0.0
@@ -154,7 +183,17 @@ class AxleRun:
     def __init__(self, hv: Harvester, axle: Axle | None, speed_mps: float, t0: float):
         self.hv, self.ax, self.V, self.t0 = hv, axle, speed_mps, t0
         l1, l2 = hv.l1, hv.l2
-        self.corners = [t0 + l1 / speed_mps, t0 + (l1 + l2) / speed_mps, t0 + (2 * l1 + l2) / speed_mps]
+        self.a = 0.5 * axle.patch if axle is not None else 0.0
+        self.patch = self.a > 0.0
+        if self.patch:
+            # the patch's ends pass the corners; the clock starts as its leading end reaches 0
+            self.t_start = t0 - self.a / speed_mps
+            ends = {t0 + (x + e) / speed_mps for x in (0.0, l1, l1 + l2, 2 * l1 + l2) for e in (-self.a, self.a)}
+            self.corners = sorted(c for c in ends if c > self.t_start)
+        else:
+            self.t_start = t0
+            self.corners = [t0 + l1 / speed_mps, t0 + (l1 + l2) / speed_mps, t0 + (2 * l1 + l2) / speed_mps]
+        self.past = len(self.corners)
         weight = 0.0 if axle is None else (axle.Ms + axle.Mu) * G
         self.tol_f = 1e-8 * (weight + hv.Fp + hv.Kb * hv.X)  # force tolerance for mode checks [N]
 
@@ -170,6 +209,43 @@ class AxleRun:
         if branch == RAMP_DOWN:
             return hv.h * (hv.L - xi) / hv.l1
         return 0.0
+
+    def surface(self, u: float, xb: float) -> tuple[float, bool]:
+        """Height [m] of what lies under road position u (0 at the leading edge) and whether it
+        is the cover: the higher of the road (0) and the cover surface p(u) - x_b."""
+        hv = self.hv
+        if 0.0 <= u <= hv.L:
+            c = min(hv.h, hv.h * u / hv.l1, hv.h * (hv.L - u) / hv.l1) - xb
+            if c > 0.0:
+                return c, True
+        return 0.0, False
+
+    def patch_forces(self, t, y) -> tuple[float, float]:
+        """Enveloping tire: (total tire force, force on the cover) [N] at time t, state y."""
+        hv, ax = self.hv, self.ax
+        xc = self.V * (t - self.t0)              # wheel centre past the leading edge
+        lo, hi = xc - self.a, xc + self.a
+        delta = ax.d0 - y[YU]
+        xb = y[XB]
+        slope = hv.h / hv.l1
+        knots = {lo, hi, 0.0, hv.l1, hv.l1 + hv.l2, hv.L, xb / slope, hv.L - xb / slope}
+        if delta < 0.0:   # where the cover lifts the springs back into contact
+            knots |= {(xb - delta) / slope, hv.L - (xb - delta) / slope}
+        pts = sorted(u for u in knots if lo <= u <= hi)
+        k = ax.Ku / (2.0 * self.a)
+        total = on_cover = 0.0
+        for u0, u1 in zip(pts[:-1], pts[1:]):
+            if u1 <= u0:
+                continue
+            _, cover = self.surface(0.5 * (u0 + u1), xb)   # one surface on the whole piece
+            def comp(u):
+                z = min(hv.h, hv.h * u / hv.l1, hv.h * (hv.L - u) / hv.l1) - xb if cover else 0.0
+                return max(0.0, delta + z)
+            piece = k * 0.5 * (comp(u0) + comp(u1)) * (u1 - u0)
+            total += piece
+            if cover:
+                on_cover += piece
+        return total, on_cover
 
     def flush_force(self, y, m: Mode) -> float:
         """Force [N] the tire must put on a FLUSH cover to keep it moving with the profile."""
@@ -196,11 +272,14 @@ class AxleRun:
     def forces(self, t, y, m: Mode) -> dict:
         """All forces [N] and accelerations [m/s^2] in the frozen mode."""
         hv, ax = self.hv, self.ax
-        if ax is not None and m.touching:
+        if self.patch:
+            tire, on_cover = self.patch_forces(t, y)   # beyond the cover: the road alone
+        elif ax is not None and m.touching:
             tire = ax.Ku * self.tire_compression(t, y, m)       # tire pushes the wheel up
+            on_cover = tire if m.surface == COVER else 0.0       # ... and the cover down
         else:
             tire = 0.0
-        on_cover = tire if m.surface == COVER else 0.0           # ... and the cover down
+            on_cover = 0.0
         if m.flush:
             on_cover = self.flush_force(y, m)                   # the road carries the rest
         f_net = on_cover - hv.Fp - hv.Kb * y[XB]                # net force on the cover, down
@@ -246,7 +325,7 @@ class AxleRun:
         w = self.gen_speed(y)
         vb = y[VB] if m.cover == FREE else 0.0
         return np.array([y[VS], f["a_s"], y[VU], f["a_u"], vb, f["a_b"], f["dw"],
-                         hv.Ce * w * w, hv.Cm * w * w, f["on_cover"] * vb])
+                         hv.Ce * w * w, hv.Cm * w * w, f["on_cover"] * vb, hv.converter_power(w)])
 
     def body_jerk(self, t, y, m: Mode) -> float:
         ax = self.ax
@@ -275,7 +354,7 @@ class AxleRun:
             if self.hv.mmr and not m.engaged:
                 add("engage", lambda t, y: abs(y[VB]) - y[W], +1)
             return ev
-        if self.ax is not None:
+        if self.ax is not None and not self.patch:   # the patch force is continuous: no contact events
             d = lambda t, y: self.tire_compression(t, y, m)  # noqa: E731
             add("lift_off", d, -1) if m.touching else add("landing", d, +1)
             if m.branch != PAST:
@@ -483,30 +562,49 @@ class AxleRun:
                 return True
         return False
 
+    def converter_energy_coasting(self, w1: float, dt: float) -> float:
+        """Energy [J] the converter takes from a generator coasting from w1 for dt seconds,
+        w = w1 exp(-t C_b / M_e): numerical quadrature over time, split at the rating kinks."""
+        from scipy.integrate import quad
+
+        hv = self.hv
+        tau = hv.Me / hv.Cb
+        t_end = min(dt, tau * 60.0)      # exp(-60): nothing left
+        both = hv.p_max / (hv.load_share * hv.Ce * hv.w_current) if math.isfinite(hv.w_current) else math.inf
+        kinks = [tau * math.log(w1 / wk) for wk in (hv.w_voltage, hv.w_current, math.sqrt(hv.p_max / (hv.load_share * hv.Ce)),
+                                                     both)
+                 if 0.0 < wk < w1 and math.isfinite(wk)]
+        pts = sorted({0.0, t_end, *[k for k in kinks if k < t_end]})
+        f = lambda tt: hv.converter_power(w1 * math.exp(-tt / tau))  # noqa: E731
+        return sum(quad(f, a, b, epsabs=1e-12, epsrel=1e-12, limit=200)[0] for a, b in zip(pts[:-1], pts[1:]))
+
     def run(self, carry: Carry, t_end: float, keep_trace: bool = False) -> tuple[Result, Carry]:
         """Simulate this axle's interval [t0, t_end) from the carried cover state."""
         hv, res = self.hv, Result()
-        y = np.zeros(10)
+        y = np.zeros(11)
         y[XB], y[VB], y[W] = carry.xb, carry.vb, carry.w
         m = Mode(branch=RAMP_UP, cover=carry.cover, engaged=carry.engaged, s=carry.s)
         if self.ax is None:
             m.branch, m.touching = PAST, False
+        elif self.patch:
+            m.surface = COVER   # not used by the patch
         else:
             gap, rate = -y[XB], self.profile_slope_rate(RAMP_UP) - y[VB]
             m.surface = COVER if (gap > 0 or (gap == 0 and rate >= 0)) else ROAD
         res.stored_start_j = self.stored(y)
-        t = self.t0
+        t = self.t_start
         self.resolve(t, y, m, res)
         self.note_extrema(t, y, m, res)
         stalled = 0
+        past = self.past if self.ax is not None else PAST
         while True:
-            if m.branch == PAST and m.cover == TOP:
+            if m.branch == past and m.cover == TOP:
                 break  # tire gone, cover resting: closed form from here
             if t >= t_end:
                 break
             if t - self.t0 > MAX_ACTIVE_S or res.segments > MAX_SEGMENTS:
                 raise RuntimeError(f"axle still active after {t - self.t0:.3f} s, {res.segments} segments")
-            corner = self.corners[m.branch] if m.branch != PAST else t + 1.0
+            corner = self.corners[m.branch] if m.branch != past else t + 1.0
             t_b = min(corner, t_end)
             t_a = t
             t, y, fired = self.segment(t, t_b, y, m, res, keep_trace)
@@ -517,17 +615,17 @@ class AxleRun:
             for name in fired:
                 self.apply(name, t, y, m, res)
             at_corner = t >= corner - 1e-12 * max(1.0, abs(corner))  # an event at a corner: both
-            if at_corner and m.branch != PAST:
+            if at_corner and m.branch != past:
                 if m.flush:  # the profile's slope changes: the cover goes on by its inertia
                     m.flush = False
                     m.surface = COVER if self.profile_slope_rate(m.branch + 1) > y[VB] else ROAD
                 m.branch += 1
-                while m.branch != PAST and self.corners[m.branch] <= t:  # zero-length top
+                while m.branch != past and self.corners[m.branch] <= t:  # zero-length top
                     m.branch += 1
-                if m.branch == PAST:
+                if m.branch == past:
                     m.surface = ROAD  # the tire leaves the cover at xi = L
             self.resolve(t, y, m, res)
-        res.active_time_s = t - self.t0
+        res.active_time_s = t - self.t_start
         # closed-form coasting of the generator while the cover rests on the upper stop
         if t < t_end and hv.mmr and y[W] > 0.0:
             w1, dt = y[W], t_end - t
@@ -535,9 +633,14 @@ class AxleRun:
             dk = 0.5 * hv.Me * w1 * w1 * frac
             y[EE] += dk * hv.Ce / hv.Cb
             y[EM] += dk * hv.Cm / hv.Cb
+            y[EC] += self.converter_energy_coasting(w1, dt)
             y[W] = 0.0 if math.isinf(dt) else w1 * math.exp(-hv.Cb * dt / hv.Me)
         res.energy_j = y[EE]
-        res.energy_load_j = y[EE] * hv.load_share
+        res.energy_load_j = y[EC]
+        res.clipped_energy_j = max(y[EE] * hv.load_share - y[EC], 0.0)
+        g_peak = math.sqrt(res.peak_power_w / hv.Ce)
+        res.over_rating = g_peak > min(hv.w_speed, hv.w_voltage, hv.w_current,
+                                       math.sqrt(hv.p_max / (hv.load_share * hv.Ce)))
         res.mechanical_loss_j = y[EM]
         res.tire_work_j = y[WT]
         res.stored_end_j = self.stored(y)
@@ -548,7 +651,8 @@ class AxleRun:
 
 
 OUTPUTS = ("energy_j", "energy_load_j", "peak_power_w", "tire_work_j", "mechanical_loss_j",
-           "impact_loss_j", "stored_start_j", "stored_end_j", "bottomed_out", "body_peak_accel_mps2")
+           "impact_loss_j", "stored_start_j", "stored_end_j", "bottomed_out", "body_peak_accel_mps2",
+           "clipped_energy_j", "over_rating")
 
 
 def reference_stream(design, drive: str, arrivals: list[tuple[float, float, dict]],
@@ -574,9 +678,13 @@ def reference_stream(design, drive: str, arrivals: list[tuple[float, float, dict
     hv = Harvester.from_design(design, drive)
     carry = Carry() if carry is None else replace(carry)
     out = []
+    def start(j):   # the tire's contact reaches the cover half its contact length early
+        t_j, v_j, a_j = arrivals[j]
+        return t_j - 0.5 * a_j.get("contact_length_m", 0.0) / v_j
+
     for i, (t_i, v_i, axle) in enumerate(arrivals):
-        t_next = arrivals[i + 1][0] if i + 1 < len(arrivals) else math.inf
-        if t_next < t_i:
+        t_next = max(start(i + 1), start(i)) if i + 1 < len(arrivals) else math.inf
+        if i + 1 < len(arrivals) and arrivals[i + 1][0] < t_i:
             raise ValueError("arrivals must be in time order")
         run = AxleRun(hv, Axle.from_dict(axle), v_i, t_i)
         res, carry = run.run(carry, t_next, keep_trace=keep_trace)
@@ -603,5 +711,6 @@ def free_cover(design, drive: str, xb0: float, vb0: float = 0.0, w0: float = 0.0
     carry = Carry(xb=xb0, vb=vb0, w=(abs(vb0) if engaged and hv.mmr else w0), cover=FREE,
                   engaged=engaged, s=(1.0 if vb0 > 0 else -1.0))
     run = AxleRun(hv, None, 1.0, 0.0)
+    run.past = PAST
     res, _ = run.run(carry, t_end)
     return {k: getattr(res, k) for k in OUTPUTS} | {"active_time_s": res.active_time_s}, run.final_state

@@ -41,3 +41,18 @@ def test_bad_input_exits_2_with_one_line(tmp_path, capsys, args, needle):
     err = capsys.readouterr().err.strip()
     assert needle in err and len(err.splitlines()) == 1 and "Traceback" not in err
     assert not trace.exists()
+
+
+def test_tire_choice_and_plot_of_both_tires(tmp_path, capsys):
+    """--tire enveloping on the paper's axle: a 15-25 cm patch, less energy than its point
+    follower (the axle model's own tire); --plot draws both tires."""
+    assert main(["crossing", "--speed-kmh", "2", "--json"]) == 0
+    point = json.loads(capsys.readouterr().out)
+    png = tmp_path / "both.png"
+    assert main(["crossing", "--speed-kmh", "2", "--tire", "enveloping", "--json", "--plot", str(png)]) == 0
+    env = json.loads(capsys.readouterr().out)
+    assert point["tire"] == "point" and point["contact_length_m"] == 0.0
+    assert env["tire"] == "enveloping" and 0.15 < env["contact_length_m"] < 0.25
+    assert env["energy_j"] < point["energy_j"] and env["peak_power_w"] < point["peak_power_w"]
+    assert abs(env["ledger_residual_j"]) < 5e-3 * env["tire_work_j"]
+    assert png.stat().st_size > 10_000

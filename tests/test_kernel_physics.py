@@ -71,6 +71,7 @@ def axle_row(a: dict) -> np.ndarray:
     row[K.A_KS] = a["suspension_stiffness_n_per_m"]
     row[K.A_CS] = a["suspension_damping_ns_per_m"]
     row[K.A_KU] = a["tire_stiffness_n_per_m"]
+    row[K.A_PATCH] = a.get("contact_length_m", 0.0)
     return row
 
 
@@ -258,6 +259,7 @@ def bump_stream(draw):
     p[K.D_L2] = draw(st.floats(0.0, 0.5, **positive))
     p[K.D_H] = h
     p[K.D_LOAD] = draw(st.floats(0.5, 1.0, **positive))
+    p[[K.D_W_SPEED, K.D_W_VOLTAGE, K.D_W_CURRENT, K.D_P_MAX]] = np.inf   # no ratings
     drive = draw(st.sampled_from(DRIVES))
     t, arrivals = 0.0, []
     for _ in range(draw(st.integers(1, 3))):
@@ -300,6 +302,8 @@ class _Design:
         self.electrical_damping_ns_per_m, self.mechanical_damping_ns_per_m = p[K.D_CE], p[K.D_CM]
         self.ramp_length_m, self.top_length_m, self.height_m = p[K.D_L1], p[K.D_L2], p[K.D_H]
         self.load_share = p[K.D_LOAD]
+        self.rated_speed_mps, self.voltage_limit_speed_mps = p[K.D_W_SPEED], p[K.D_W_VOLTAGE]
+        self.current_limit_speed_mps, self.converter_max_power_w = p[K.D_W_CURRENT], p[K.D_P_MAX]
 
 
 # no shrinking: a failure reports the example as drawn, and the test stays within its time budget
@@ -320,10 +324,18 @@ def test_kernel_matches_reference_for_random_parameters(case):
 # ------------------------------------------------------------------ hard cases found by the property tests
 def _light_cover(**kw) -> np.ndarray:
     p = np.zeros(K.N_DESIGN)
+    p[[K.D_W_SPEED, K.D_W_VOLTAGE, K.D_W_CURRENT, K.D_P_MAX]] = np.inf   # no ratings
     vals = dict(D_MB=40.0, D_KB=5e4, D_FP=100.0, D_X=0.03125, D_ME=100.0, D_CE=50.0, D_CM=0.0,
                 D_L1=0.5, D_L2=0.0, D_H=0.0625, D_LOAD=1.0) | kw
     for key, v in vals.items():
         p[getattr(K, key)] = v
+    return p
+
+
+def _no_ratings(values) -> np.ndarray:
+    """A design row from its first 11 values (written before the ratings existed), without ratings."""
+    p = np.full(K.N_DESIGN, np.inf)
+    p[:len(values)] = values
     return p
 
 
@@ -334,8 +346,8 @@ HARD_CASES = {
     # tire and light cover alternate contact every few ms while the clutch slips and re-engages
     "contact-chatter": (_light_cover(), "mmr", [(0.0, 0.5, axle(174.0, 58.0, 6869.244663158193, 1093.274243449248, 50374.460863160086))]),
     # a 9 t axle pushes the cover down as fast as its ramp rises: reference's FLUSH sliding mode
-    "flush-sliding": (np.array([199.730472, 85843.0177, 3600.0, 0.0365311883, 1657.16507, 3600.0, 4524.61845,
-                                0.27846096, 0.401782929, 0.0732159563, 0.836367389]), "mmr",
+    "flush-sliding": (_no_ratings([199.730472, 85843.0177, 3600.0, 0.0365311883, 1657.16507, 3600.0, 4524.61845,
+                                   0.27846096, 0.401782929, 0.0732159563, 0.836367389]), "mmr",
                       [(0.0, 0.5, axle(806.0, 134.3, 129592.6, 8919.35, 552523.0)),
                        (1 / 3, 1.8202, axle(7992.8, 1124.3, 1158772.8, 106090.9, 2317545.6)),
                        (2.0133, 1.2190, axle(2717.7, 905.9, 199634.0, 8190.7, 694441.5))]),
@@ -344,8 +356,8 @@ HARD_CASES = {
     "light-fast-axle": (_light_cover(D_FP=3795.0, D_ME=102.0, D_L1=0.0625, D_L2=0.5), "mmr",
                         [(0.0, 5.0, axle(120.0, 13.33, 4737.0, 754.0, 113698.0))]),
     # stroke = height: the bottomed cover is flush with the road on its top (grazing contact)
-    "stroke-equals-height": (np.array([130.935686, 65484.8149, 4390.16703, 0.0418445691, 2917.39475, 2471.79179,
-                                       2739.78441, 0.266118661, 0.286638205, 0.0418445691, 0.695357993]), "rigid",
+    "stroke-equals-height": (_no_ratings([130.935686, 65484.8149, 4390.16703, 0.0418445691, 2917.39475, 2471.79179,
+                                          2739.78441, 0.266118661, 0.286638205, 0.0418445691, 0.695357993]), "rigid",
                              [(0.0, 6.567084351563259, axle(9680.353535681064, 985.0250240438376, 462419.69772171654,
                                                              84156.7070965735, 2449778.8629185855))]),
 }

@@ -18,7 +18,7 @@ DESIGN = load_design("paper-prototype")
 def _axle(model, sprung_kg):
     m = load_axle_model(model)
     return np.array([sprung_kg, m.unsprung_mass_kg, m.suspension_stiffness_n_per_m,
-                     m.suspension_damping_ns_per_m, m.tire_stiffness_n_per_m])
+                     m.suspension_damping_ns_per_m, m.tire_stiffness_n_per_m, 0.0])  # point follower
 
 
 @pytest.mark.parametrize("sprung_kg", [303.0, 800.0, 1058.0])
@@ -49,8 +49,8 @@ def test_cover_grazing_its_stop_as_the_tire_lifts_off():
     to the lift-off now sees the stop come first."""
     times = np.array([0.0, 1.5293514278091583])
     speeds = np.array([2.526319, 1.520093])
-    ap = np.array([[794.5335442224546, 120.0, 32000.0, 2000.0, 380000.0],
-                   [580.7936396082841, 100.0, 30000.0, 2000.0, 380000.0]])
+    ap = np.array([[794.5335442224546, 120.0, 32000.0, 2000.0, 380000.0, 0.0],     # point followers
+                   [580.7936396082841, 100.0, 30000.0, 2000.0, 380000.0, 0.0]])
     coarse, tr = k.trace_stream(DESIGN.kernel_params(), True, times, speeds, ap, 0.3, 20000)
     fine, _ = k.trace_stream(DESIGN.kernel_params(), True, times, speeds, ap, 0.02, 200000)
     assert fine[1, k.O_BOTTOMED] == 1.0 and coarse[1, k.O_BOTTOMED] == 1.0

@@ -47,7 +47,8 @@ def test_campus_waterfall_closes_from_tire_work_to_used():
     assert len(table) == hourly.groupby(["seed", "bump_id", "day"]).ngroups * len(devices)
     # resource = sum of losses + used, within rounding (the kernel's ledger closes to ~1e-6)
     assert (table["residual_wh"].abs() <= 1e-5 * table["tire_work_wh"] + 1e-9).all()
-    for col in ("mechanical_loss_wh", "impact_loss_wh", "winding_loss_wh", "power_electronics_loss_wh",
+    for col in ("mechanical_loss_wh", "impact_loss_wh", "winding_loss_wh", "clipped_energy_wh",
+                "power_electronics_loss_wh",
                 "battery_spilled_wh", "battery_charge_loss_wh", "battery_discharge_loss_wh", "used_wh"):
         assert (table[col] >= -1e-12).all(), col
     # the chain's pieces are the run's own energies
@@ -57,7 +58,7 @@ def test_campus_waterfall_closes_from_tire_work_to_used():
     battery_in = day[["battery_spilled_wh", "battery_charge_loss_wh", "battery_self_discharge_wh",
                       "battery_discharge_loss_wh", "battery_stored_change_wh", "used_wh"]].sum(axis=1)
     assert battery_in.to_numpy() == pytest.approx(delivered.reindex(day.index).to_numpy(), rel=1e-9)
-    electrical = day["winding_loss_wh"] + day["power_electronics_loss_wh"] + battery_in
+    electrical = day["winding_loss_wh"] + day["clipped_energy_wh"] + day["power_electronics_loss_wh"] + battery_in
     assert electrical.to_numpy() == pytest.approx(gen.reindex(day.index).to_numpy(), rel=1e-9)
     # what the device used never exceeds what it asked for
     for key, dev in devices.items():

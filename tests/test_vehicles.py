@@ -210,12 +210,18 @@ unsprung_mass_kg = 60.0
 suspension_stiffness_n_per_m = 30000.0
 suspension_damping_ns_per_m = 2000.0
 tire_stiffness_n_per_m = 380000.0
+suspension = "steel"
+tire = "enveloping"
+tire_unloaded_radius_m = 0.316
 [sources]
 sprung_mass_kg = "a"
 unsprung_mass_kg = "b"
 suspension_stiffness_n_per_m = "c"
 suspension_damping_ns_per_m = "d"
 tire_stiffness_n_per_m = "e"
+suspension = "f"
+tire = "g"
+tire_unloaded_radius_m = "h"
 """
 
 
@@ -234,6 +240,10 @@ def test_good_axle_file_loads(tmp_path):
      "axle.suspension_damping_ns_per_m"),
     ("[sources]", "wheel_count = 2\n[sources]", "axle.wheel_count"),                # unknown key
     ('tire_stiffness_n_per_m = "e"', "", "sources.tire_stiffness_n_per_m"),          # unsourced
+    ('suspension = "steel"', 'suspension = "hydro"', "axle.suspension"),           # unknown spring type
+    ('tire = "enveloping"', 'tire = "brush"', "axle.tire"),                          # unknown tire model
+    ("tire_unloaded_radius_m = 0.316", "tire_unloaded_radius_m = 3.16", "axle.tire_unloaded_radius_m"),
+    ('tire_unloaded_radius_m = "h"', "", "sources.tire_unloaded_radius_m"),
 ])
 def test_bad_axle_file_names_file_and_field(tmp_path, old, new, field):
     path = tmp_path / "bad.toml"

@@ -11,6 +11,10 @@ as the scenario's ``begin_s``/``end_s``), ``energy_j`` (electrical energy at the
 - ``energy_delivered_wh``: load energy times the bump design's power-electronics efficiency
   [Wh]; this is what a roadside device can use (see :mod:`sbeh_yield.budgets.sizing`).
 
+and ``clipped_energy_wh``: the load energy beyond the generator's and converter's ratings,
+burnt in the brake resistor (not in ``energy_load_wh``; docs/physics.md, Ratings), from the
+axles' ``clipped_energy_j`` (0 for a table without that column: results without ratings).
+
 Time bins: hour ``k = floor(time_s / 3600)`` of the simulation clock, ``day = k // 24``,
 ``hour = k % 24``. The grid covers every hour that overlaps ``[begin_s, end_s)``, with zeros
 where nothing crossed; ``duration_s`` is the part of the bin inside the simulated window, and
@@ -39,7 +43,7 @@ J_PER_WH = 3600.0
 
 _REQUIRED = ("bump_id", "vehicle_id", "class_key", "time_s", "energy_j", "energy_load_j")
 _ENERGIES = (("energy_j", "energy_wh"), ("energy_load_j", "energy_load_wh"),
-             ("energy_delivered_j", "energy_delivered_wh"))
+             ("energy_delivered_j", "energy_delivered_wh"), ("clipped_energy_j", "clipped_energy_wh"))
 
 
 def hourly_budget(axles: pd.DataFrame, begin_s: float, end_s: float,
@@ -64,7 +68,7 @@ def hourly_budget(axles: pd.DataFrame, begin_s: float, end_s: float,
     -------
     DataFrame
         ``seed, bump_id, day, hour, hour_start_s, duration_s, energy_wh, energy_load_wh,
-        energy_delivered_wh, vehicles, axles, mean_power_w, mean_delivered_power_w``, sorted.
+        energy_delivered_wh, clipped_energy_wh, vehicles, axles, mean_power_w, mean_delivered_power_w``, sorted.
     """
     df, bumps, seeds = _prepare(axles, begin_s, end_s, efficiency, bumps, seeds)
     df["bin"] = np.floor(df["booked_s"].to_numpy() / SECONDS_PER_HOUR).astype(np.int64)
@@ -92,7 +96,7 @@ def daily_budget(axles: pd.DataFrame, begin_s: float, end_s: float,
     Returns
     -------
     DataFrame
-        ``seed, bump_id, day, duration_s, energy_wh, energy_load_wh, energy_delivered_wh,
+        ``seed, bump_id, day, duration_s, energy_wh, energy_load_wh, energy_delivered_wh, clipped_energy_wh,
         vehicles, axles, mean_power_w, mean_delivered_power_w``, sorted.
     """
     df, bumps, seeds = _prepare(axles, begin_s, end_s, efficiency, bumps, seeds)
@@ -116,7 +120,7 @@ def class_budget(axles: pd.DataFrame, begin_s: float, end_s: float,
     -------
     DataFrame
         ``seed, bump_id, day, class_key, vehicles, axles, energy_wh, energy_load_wh,
-        energy_delivered_wh, share``, sorted.
+        energy_delivered_wh, clipped_energy_wh, share``, sorted.
     """
     df, _, _ = _prepare(axles, begin_s, end_s, efficiency, bumps, seeds)
     df["day"] = np.floor(df["booked_s"].to_numpy() / 86400.0).astype(np.int64)
@@ -126,7 +130,7 @@ def class_budget(axles: pd.DataFrame, begin_s: float, end_s: float,
     out["share"] = np.divide(out["energy_wh"].to_numpy(), total,
                              out=np.zeros(len(out)), where=total > 0)
     out = out[keys + ["vehicles", "axles", "energy_wh", "energy_load_wh", "energy_delivered_wh",
-                      "share"]]
+                      "clipped_energy_wh", "share"]]
     return out.sort_values(keys, kind="stable").reset_index(drop=True)
 
 
@@ -151,10 +155,13 @@ def seed_summary(daily: pd.DataFrame, *, per_day: bool = False) -> pd.DataFrame:
     -------
     DataFrame
         ``bump_id[, day], seeds`` and for each of ``energy_wh, energy_load_wh,
-        energy_delivered_wh, vehicles`` the columns ``<name>_mean, _seed_p10, _seed_p50, _seed_p90`` [Wh per
+        energy_delivered_wh, vehicles`` (and ``clipped_energy_wh`` when ``daily`` has it) the columns
+        ``<name>_mean, _seed_p10, _seed_p50, _seed_p90`` [Wh per
         day or vehicles per day].
     """
     values = ["energy_wh", "energy_load_wh", "energy_delivered_wh", "vehicles"]
+    if "clipped_energy_wh" in daily.columns:   # daily budgets made with ratings
+        values.insert(3, "clipped_energy_wh")
     _require(daily, ["seed", "bump_id", "day"] + values, "daily")
     by = ["bump_id", "day"] if per_day else ["bump_id"]
     per_seed = daily.groupby(["seed"] + by, sort=True)[values].mean().reset_index()
@@ -211,7 +218,9 @@ def _prepare(axles, begin_s, end_s, efficiency, bumps, seeds):
                          f"[{begin_s:g}, {end_s:g}) s", field="axles.time_s")
     # axles after the end of a crossing that began inside: the period's last instant
     df["booked_s"] = np.minimum(t, np.nextafter(float(end_s), -np.inf))
-    for col in ("energy_j", "energy_load_j"):
+    if "clipped_energy_j" not in df.columns:
+        df["clipped_energy_j"] = 0.0
+    for col in ("energy_j", "energy_load_j", "clipped_energy_j"):
         e = df[col].to_numpy(dtype=float)
         if len(e) and (not np.all(np.isfinite(e)) or e.min() < 0):
             raise InputError("energies must be finite and >= 0", field=f"axles.{col}")
@@ -262,6 +271,7 @@ def _sums(df: pd.DataFrame, keys: list[str]) -> pd.DataFrame:
         "energy_wh": g["energy_j"].sum() / J_PER_WH,
         "energy_load_wh": g["energy_load_j"].sum() / J_PER_WH,
         "energy_delivered_wh": g["energy_delivered_j"].sum() / J_PER_WH,
+        "clipped_energy_wh": g["clipped_energy_j"].sum() / J_PER_WH,
         "vehicles": g["first_axle"].sum().astype(np.int64),
         "axles": g.size().astype(np.int64),
     })

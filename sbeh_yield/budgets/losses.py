@@ -8,7 +8,9 @@ Stages, in order (every term [Wh] per seed, bump, device, day):
 4. ``cover_stored_change_wh``: spring and kinetic energy left in cover and generator at the end
    minus at the start (telescopes over a day to nearly 0);
 5. ``winding_loss_wh``: generator energy lost in its internal resistance (``energy_j -
-   energy_load_j``);
+   energy_load_j - clipped_energy_j``);
+5b. ``clipped_energy_wh``: load-side energy beyond the generator's and converter's ratings,
+   burnt in the brake resistor (``clipped_energy_j``; 0 for axles without that column);
 6. ``power_electronics_loss_wh``: rectifier and charger, ``(1 - eta_pe) x load energy``;
 7. battery (from the hourly storage model of :mod:`sbeh_yield.budgets.sizing`, in its periodic
    steady state, :func:`sbeh_yield.budgets.sizing.run_storage`):
@@ -40,7 +42,7 @@ from sbeh_yield.errors import InputError
 
 #: The waterfall's terms after the resource, in order; they add up to ``tire_work_wh``.
 LOSS_TERMS = ("mechanical_loss_wh", "impact_loss_wh", "cover_stored_change_wh", "winding_loss_wh",
-              "power_electronics_loss_wh", "battery_spilled_wh", "battery_charge_loss_wh",
+              "clipped_energy_wh", "power_electronics_loss_wh", "battery_spilled_wh", "battery_charge_loss_wh",
               "battery_self_discharge_wh", "battery_discharge_loss_wh", "battery_stored_change_wh")
 STAGES = ("tire_work_wh", *LOSS_TERMS, "used_wh")
 _AXLE_COLUMNS = ("bump_id", "time_s", "tire_work_j", "energy_j", "energy_load_j",
@@ -90,14 +92,16 @@ def _axle_days(axles: pd.DataFrame) -> pd.DataFrame:
     df = axles[list(_AXLE_COLUMNS) + (["seed"] if "seed" in axles.columns else [])].copy()
     if "seed" not in df.columns:
         df["seed"] = 0
+    df["clipped_energy_j"] = axles["clipped_energy_j"] if "clipped_energy_j" in axles.columns else 0.0
     df["bump_id"] = df["bump_id"].astype(str)
     df["day"] = np.floor(df["time_s"].to_numpy(dtype=float) / 86400.0).astype(np.int64)
     df["cover_stored_change_j"] = df["stored_end_j"] - df["stored_start_j"]
-    df["winding_loss_j"] = df["energy_j"] - df["energy_load_j"]
+    df["winding_loss_j"] = df["energy_j"] - df["energy_load_j"] - df["clipped_energy_j"]
     g = df.groupby(["seed", "bump_id", "day"])
     cols = {"tire_work_j": "tire_work_wh", "mechanical_loss_j": "mechanical_loss_wh",
             "impact_loss_j": "impact_loss_wh", "cover_stored_change_j": "cover_stored_change_wh",
-            "winding_loss_j": "winding_loss_wh", "energy_load_j": "energy_load_wh"}
+            "winding_loss_j": "winding_loss_wh", "clipped_energy_j": "clipped_energy_wh",
+            "energy_load_j": "energy_load_wh"}
     return (g[list(cols)].sum() / J_PER_WH).rename(columns=cols)
 
 
@@ -155,7 +159,7 @@ def loss_waterfall(axles: pd.DataFrame, hourly: pd.DataFrame,
                 rows.append((int(seed), str(bump), dev.key, int(d),
                              a[col["tire_work_wh"]], a[col["mechanical_loss_wh"]], a[col["impact_loss_wh"]],
                              a[col["cover_stored_change_wh"]], a[col["winding_loss_wh"]],
-                             load_e[i] - per["harvest_wh"][i], per["spilled_wh"][i],
+                             a[col["clipped_energy_wh"]], load_e[i] - per["harvest_wh"][i], per["spilled_wh"][i],
                              per["charge_loss_wh"][i], per["self_discharge_wh"][i],
                              per["discharge_loss_wh"][i], per["stored_change_wh"][i],
                              per["served_wh"][i], per["shortfall_wh"][i]))

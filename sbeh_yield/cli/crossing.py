@@ -6,7 +6,7 @@ import json
 import math
 
 from sbeh_yield.errors import InputError
-from sbeh_yield.harvest.constants import DRIVES
+from sbeh_yield.harvest.constants import DRIVES, TIRES
 
 
 def register(sub) -> None:
@@ -18,31 +18,39 @@ def register(sub) -> None:
     p.add_argument("--axle-load-kg", type=float, default=None,
                    help="static axle load [kg] (default: the axle model's sprung + unsprung mass)")
     p.add_argument("--drive", choices=DRIVES, default="mmr")
+    p.add_argument("--tire", choices=TIRES, default=None,
+                   help="tire contact model (default: the axle model's own; the paper's sedan: point)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
     p.add_argument("--trace", metavar="FILE.parquet", help="write the time trace as Parquet")
-    p.add_argument("--plot", metavar="FILE.png", help="plot displacements and power, MMR and rigid side by side")
+    p.add_argument("--plot", metavar="FILE.png",
+                   help="plot displacements and power, MMR and rigid side by side, each with both tire models")
     p.set_defaults(func=run)
 
 
-def axle_parameters(name: str, load_kg: float | None) -> dict[str, float]:
-    """The five axle parameters of an axle model, with the sprung mass set by ``load_kg``."""
-    from sbeh_yield.harvest.axles import AXLE_PARAM_COLUMNS
+def axle_parameters(name: str, load_kg: float | None, tire: str | None = None) -> dict[str, float]:
+    """The axle parameters of an axle model at ``load_kg`` (default: its reference load), the
+    suspension following the load by its spring type, with the contact length of ``tire``
+    (default: the model's own tire)."""
+    from sbeh_yield.harvest import kernel
+    from sbeh_yield.harvest.axles import AXLE_PARAM_COLUMNS, CONTACT_LENGTH_COLUMN, model_params
     from sbeh_yield.inputs.vehicles import load_axle_model
 
     m = load_axle_model(name)
-    axle = {c: float(getattr(m, c)) for c in AXLE_PARAM_COLUMNS}
-    if load_kg is not None:
-        if not math.isfinite(load_kg) or load_kg <= m.unsprung_mass_kg:
-            raise InputError(f"must exceed the unsprung mass {m.unsprung_mass_kg:g} kg, got {load_kg:g}",
-                             field="--axle-load-kg")
-        axle["sprung_mass_kg"] = load_kg - m.unsprung_mass_kg
+    if load_kg is None:
+        load_kg = m.sprung_mass_kg + m.unsprung_mass_kg
+    elif not math.isfinite(load_kg) or load_kg <= m.unsprung_mass_kg:
+        raise InputError(f"must exceed the unsprung mass {m.unsprung_mass_kg:g} kg, got {load_kg:g}",
+                         field="--axle-load-kg")
+    row = model_params(m, [load_kg], tire, source="--axle-load-kg")[0]
+    axle = {c: float(row[j]) for j, c in enumerate(AXLE_PARAM_COLUMNS)}
+    axle[CONTACT_LENGTH_COLUMN] = float(row[kernel.A_PATCH])
     return axle
 
 
 def run(args) -> int:
     if not math.isfinite(args.speed_kmh) or args.speed_kmh <= 0:
         raise InputError(f"must be > 0, got {args.speed_kmh:g}", field="--speed-kmh")
-    from sbeh_yield.harvest.axles import crossing_trace
+    from sbeh_yield.harvest.axles import CONTACT_LENGTH_COLUMN, crossing_trace
     from sbeh_yield.inputs.design import load_design
     from sbeh_yield.output.parquet import write_parquet
 
@@ -53,29 +61,35 @@ def run(args) -> int:
         bounds.check("vehicle.axle_load_kg", args.axle_load_kg, field="--axle-load-kg")
 
     design = load_design(args.design)
-    axle = axle_parameters(args.axle, args.axle_load_kg)
+    axle = axle_parameters(args.axle, args.axle_load_kg, args.tire)
+    tire = "enveloping" if axle[CONTACT_LENGTH_COLUMN] > 0 else "point"
     speed_mps = args.speed_kmh / 3.6
     results, trace = crossing_trace(design, axle, speed_mps, args.drive)
     if args.trace:
         write_parquet(trace, args.trace, table="trace",
-                      provenance={"design": design.name, "axle": args.axle, "drive": args.drive,
+                      provenance={"design": design.name, "axle": args.axle, "drive": args.drive, "tire": tire,
                                   "speed_mps": speed_mps})
     if args.plot:
         from sbeh_yield.output.plots_crossing import plot_crossing
 
         other = "rigid" if args.drive == "mmr" else "mmr"
-        traces = {args.drive: trace, other: crossing_trace(design, axle, speed_mps, other)[1]}
+        other_tire = "point" if tire == "enveloping" else "enveloping"
+        axle_other = axle_parameters(args.axle, args.axle_load_kg, other_tire)
+        traces = {(d, t): crossing_trace(design, a, speed_mps, d)[1]
+                  for d in (args.drive, other) for t, a in ((tire, axle), (other_tire, axle_other))}
         plot_crossing(traces, args.plot, title=f"{args.axle} axle at {args.speed_kmh:g} km/h over {design.name}")
     summary = {"speed_kmh": args.speed_kmh, "design": design.name, "axle": args.axle, "drive": args.drive,
-               **results}
+               "tire": tire, "contact_length_m": axle[CONTACT_LENGTH_COLUMN], **results}
     if args.json:
         print(json.dumps(summary))
     else:
-        print(f"{args.axle} axle at {args.speed_kmh:g} km/h over {design.name} ({args.drive}):")
-        print(f"  electrical energy   {results['energy_j']:10.2f} J   (to the load {results['energy_load_j']:.2f} J)")
+        print(f"{args.axle} axle at {args.speed_kmh:g} km/h over {design.name} ({args.drive}, {tire} tire):")
+        print(f"  electrical energy   {results['energy_j']:10.2f} J   (to the converter {results['energy_load_j']:.2f} J, "
+              f"clipped {results['clipped_energy_j']:.2f} J)")
         print(f"  peak power          {results['peak_power_w']:10.1f} W")
         print(f"  tire work on cover  {results['tire_work_j']:10.2f} J")
         print(f"  mechanical loss     {results['mechanical_loss_j']:10.2f} J   impact loss {results['impact_loss_j']:.2f} J")
-        print(f"  cover bottomed out  {'yes' if results['bottomed_out'] else 'no'}")
+        print(f"  cover bottomed out  {'yes' if results['bottomed_out'] else 'no'}   "
+              f"over a rating {'yes' if results['over_rating'] else 'no'}")
         print(f"  ledger residual     {results['ledger_residual_j']:10.2e} J")
     return 0

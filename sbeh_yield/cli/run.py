@@ -69,13 +69,25 @@ class Progress:
 
 
 def print_bump_table(table) -> None:
-    """The per-bump summary on stdout, numbers rounded for reading."""
+    """The per-bump summary on stdout, numbers rounded for reading; the energy the generator's and
+    converter's ratings clip is shown where it is above 1 % of the load-side energy."""
     import pandas as pd
 
+    from sbeh_yield.results import CLIPPED_SHOWN_SHARE
+
+    table = table.copy()
+    shown = table["clipped_share"] > CLIPPED_SHOWN_SHARE if "clipped_share" in table else None
+    if shown is not None and shown.any():
+        table["clipped"] = [f"{kwh:.3f} kWh/d ({share:.0%})" if show else "-" for kwh, share, show
+                            in zip(table["clipped_kwh_per_day"], table["clipped_share"], shown)]
+    table = table.drop(columns=[c for c in ("clipped_kwh_per_day", "clipped_share") if c in table])
     with pd.option_context("display.width", 200, "display.max_columns", 20, "display.max_colwidth", 70):
         print(table.to_string(index=False, formatters={
             "vehicles_per_day": "{:,.0f}".format, "kwh_per_day": "{:.3f}".format, "kwh_in_window": "{:.3f}".format,
             "mean_power_w": "{:.2f}".format}))
+    if "clipped" in table:
+        print("(clipped: load-side energy beyond the generator's and converter's ratings, burnt in the brake "
+              "resistor and not delivered; share of the load-side energy; docs/physics.md, Ratings)")
     if "profile" in table:
         print(f"(a window shorter than a day: per day is the window expanded by the hourly profile "
               f"'{table['profile'].iloc[0]}', window.parquet; kwh_in_window is as simulated)")

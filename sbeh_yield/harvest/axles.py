@@ -16,16 +16,55 @@ from sbeh_yield import bounds
 from sbeh_yield.harvest import kernel
 from sbeh_yield.inputs.design import Design, load_design
 from sbeh_yield.errors import InputError
-from sbeh_yield.harvest.constants import DEFAULT_STEP_PER_OMEGA, DRIVES, MIN_SPEED_MPS  # noqa: F401 (re-exported)
+from sbeh_yield.harvest.constants import DEFAULT_STEP_PER_OMEGA, DRIVES, MIN_SPEED_MPS, TIRES  # noqa: F401 (re-exported)
 
 AXLE_PARAM_COLUMNS = ("sprung_mass_kg", "unsprung_mass_kg", "suspension_stiffness_n_per_m",
                       "suspension_damping_ns_per_m", "tire_stiffness_n_per_m")
+CONTACT_LENGTH_COLUMN = "contact_length_m"
+"""Optional explicit column: the tire's contact length [m]; 0 or absent is the point follower."""
 
 
-def _axle_params(axles: pd.DataFrame, source: str) -> np.ndarray:
+def model_params(model, load_kg, tire: str | None = None, source: str = "axles") -> np.ndarray:
+    """Kernel axle parameters (float64[n, N_AXLE]) of an axle model at static loads ``load_kg`` [kg].
+
+    The sprung mass is the load less the unsprung mass; the suspension follows the load by the
+    model's spring type (:mod:`sbeh_yield.harvest.suspension`); the tire is the model's own
+    (``tire=None``) or the one named, the enveloping tire's contact length from
+    :func:`sbeh_yield.harvest.tire.contact_length_m` at the load.
+    """
+    from sbeh_yield.harvest.suspension import suspension_at_load
+    from sbeh_yield.harvest.tire import contact_length_m
+
+    load = np.atleast_1d(np.asarray(load_kg, dtype=float))
+    params = np.zeros((len(load), kernel.N_AXLE))
+    params[:, kernel.A_MS] = load - model.unsprung_mass_kg
+    params[:, kernel.A_MU] = model.unsprung_mass_kg
+    ms = np.maximum(params[:, kernel.A_MS], 1e-9)
+    ks, cs = suspension_at_load(model.suspension, ms, model.sprung_mass_kg, model.suspension_stiffness_n_per_m,
+                                model.suspension_damping_ns_per_m)
+    params[:, kernel.A_KS] = ks
+    params[:, kernel.A_CS] = cs
+    params[:, kernel.A_KU] = model.tire_stiffness_n_per_m
+    if (tire or model.tire) == "enveloping":
+        params[:, kernel.A_PATCH] = contact_length_m(load, model.tire_stiffness_n_per_m, model.tire_unloaded_radius_m,
+                                                     source=source)
+    return params
+
+
+def _axle_params(axles: pd.DataFrame, source: str, tire: str | None = None) -> np.ndarray:
     """Kernel axle parameters per row, from explicit columns or from axle_model + axle_load_kg."""
     if all(c in axles.columns for c in AXLE_PARAM_COLUMNS):
-        params = axles[list(AXLE_PARAM_COLUMNS)].to_numpy(dtype=float)
+        params = np.zeros((len(axles), kernel.N_AXLE))
+        params[:, :len(AXLE_PARAM_COLUMNS)] = axles[list(AXLE_PARAM_COLUMNS)].to_numpy(dtype=float)
+        if CONTACT_LENGTH_COLUMN in axles.columns:
+            patch = _finite_column(axles, CONTACT_LENGTH_COLUMN, source)
+            b = bounds.BOUNDS["axle.contact_length_m"]
+            bad = (patch < b.low) | (patch > b.high)
+            if bad.any():
+                row = int(np.argmax(bad))
+                raise InputError(f"contact length {patch[row]:g} m in row {row} is outside {b.describe()} ({b.source})",
+                                 file=source, field=CONTACT_LENGTH_COLUMN)
+            params[:, kernel.A_PATCH] = patch
     else:
         for col in ("axle_model", "axle_load_kg"):
             if col not in axles.columns:
@@ -36,16 +75,22 @@ def _axle_params(axles: pd.DataFrame, source: str) -> np.ndarray:
         load = _finite_column(axles, "axle_load_kg", source, positive=True)
         codes, names = pd.factorize(axles["axle_model"])
         models = [load_axle_model(str(name)) for name in names]
-        table = np.array([[0.0, m.unsprung_mass_kg, m.suspension_stiffness_n_per_m,
-                           m.suspension_damping_ns_per_m, m.tire_stiffness_n_per_m] for m in models])
-        params = table[codes]
-        params[:, kernel.A_MS] = load - params[:, kernel.A_MU]
-        bad = params[:, kernel.A_MS] <= 0
+        unsprung = np.array([m.unsprung_mass_kg for m in models])[codes]
+        bad = load <= unsprung
         if bad.any():
             row = int(np.argmax(bad))
-            raise InputError(f"axle load {load[row]:g} kg is not above the unsprung mass {params[row, kernel.A_MU]:g} kg "
+            raise InputError(f"axle load {load[row]:g} kg is not above the unsprung mass {unsprung[row]:g} kg "
                              f"of axle model {names[codes[row]]!r}", file=source, field="axle_load_kg")
+        params = np.zeros((len(axles), kernel.N_AXLE))
+        for k, model in enumerate(models):
+            rows = codes == k
+            params[rows] = model_params(model, load[rows], tire, source)
         return params
+    if tire == "enveloping" and CONTACT_LENGTH_COLUMN not in axles.columns:
+        raise InputError("the enveloping tire needs a contact length with explicit axle parameters",
+                         file=source, field=CONTACT_LENGTH_COLUMN)
+    if tire == "point":
+        params[:, kernel.A_PATCH] = 0.0
     for j, col in enumerate(AXLE_PARAM_COLUMNS):
         _check_values(params[:, j], col, source, positive=True)
     return params
@@ -123,7 +168,8 @@ def _design_rows(designs, units: pd.DataFrame, design_column: str) -> tuple[np.n
 
 def harvest(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | None = None, drive: str = "mmr", *,
             unit_columns: tuple[str, ...] | None = None, design_column: str = "design",
-            step_per_omega: float = DEFAULT_STEP_PER_OMEGA, source: str = "axles") -> pd.DataFrame:
+            step_per_omega: float = DEFAULT_STEP_PER_OMEGA, source: str = "axles",
+            tire: str | None = None) -> pd.DataFrame:
     """Simulate every axle crossing and return the input rows with the harvest results appended.
 
     Parameters
@@ -137,12 +183,17 @@ def harvest(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | None =
         the mapping are loaded from ``data/designs``). Default: the paper's prototype.
     drive : {"mmr", "rigid"}
         Mechanical motion rectifier or rigid rack-pinion drive.
+    tire : {None, "point", "enveloping"}
+        Tire contact model: None takes each axle model's own (``tire`` in its file; with
+        explicit columns, the enveloping tire where ``contact_length_m`` > 0), else the one named.
 
     Returns
     -------
     DataFrame
         ``axles`` (same index and order) plus ``energy_j`` (electrical, at the generator),
-        ``energy_load_j`` (to the external load), ``peak_power_w``, ``tire_work_j``,
+        ``energy_load_j`` (taken by the converter within its ratings), ``clipped_energy_j``
+        (load energy beyond the ratings, burnt in the brake resistor), ``over_rating`` (bool:
+        the generator speed passed a rating), ``peak_power_w``, ``tire_work_j``,
         ``mechanical_loss_j``, ``impact_loss_j``, ``stored_start_j``, ``stored_end_j``,
         ``bottomed_out`` (bool), ``body_peak_accel_mps2``, ``active_time_s``,
         ``end_generator_speed_mps``.
@@ -154,6 +205,8 @@ def harvest(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | None =
     """
     if drive not in DRIVES:
         raise InputError(f"unknown drive {drive!r} (known: {', '.join(DRIVES)})", field="drive")
+    if tire is not None and tire not in TIRES:
+        raise InputError(f"unknown tire {tire!r} (known: {', '.join(TIRES)})", field="tire")
     if designs is None and design_column not in axles.columns:
         designs = load_design("paper-prototype")
     keys = _unit_keys(axles, unit_columns)
@@ -164,7 +217,7 @@ def harvest(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | None =
     if np.any(speed < 0):
         raise InputError(f"negative speed in row {int(np.argmax(speed < 0))}", file=source, field="speed_mps")
     speed = np.maximum(speed, MIN_SPEED_MPS)
-    params = _axle_params(axles, source)
+    params = _axle_params(axles, source, tire)
     _check_axle_rates(params, source)
 
     unit_id, n_units = _unit_ids(axles, keys)
@@ -188,6 +241,7 @@ def _with_results(axles: pd.DataFrame, columns: np.ndarray) -> pd.DataFrame:
     # pandas keeps a float block as (columns, rows): the transposed view is taken without a copy
     res = pd.DataFrame(columns.T, columns=list(kernel.OUTPUT_NAMES), index=axles.index, copy=False)
     res["bottomed_out"] = res["bottomed_out"] > 0.5
+    res["over_rating"] = res["over_rating"] > 0.5
     return pd.concat([axles, res], axis=1)
 
 
@@ -195,7 +249,8 @@ def crossing_trace(design: Design, axle: Mapping[str, float], speed_mps: float, 
                    step_per_omega: float = DEFAULT_STEP_PER_OMEGA, tail_s: float = 1.5) -> tuple[dict, pd.DataFrame]:
     """One axle crossing a bump at rest: its results and the time trace of every step.
 
-    ``axle`` holds the five :data:`AXLE_PARAM_COLUMNS` values. Returns ``(results, trace)``
+    ``axle`` holds the five :data:`AXLE_PARAM_COLUMNS` values and optionally
+    ``contact_length_m`` (the enveloping tire; 0 or absent: point follower). Returns ``(results, trace)``
     where ``trace`` has the columns of ``kernel.TRACE_NAMES`` (SI units): the kernel's steps
     while the tire is on the cover or the cover moves, then ``tail_s`` seconds of closed-form
     coasting generator and ringing axle.
@@ -204,11 +259,12 @@ def crossing_trace(design: Design, axle: Mapping[str, float], speed_mps: float, 
         raise InputError(f"unknown drive {drive!r} (known: {', '.join(DRIVES)})", field="drive")
     if not np.isfinite(speed_mps) or speed_mps <= 0:
         raise InputError(f"speed must be > 0, got {speed_mps:g} m/s", field="speed")
-    params = np.array([[float(axle[c]) for c in AXLE_PARAM_COLUMNS]])
+    params = np.array([[float(axle[c]) for c in AXLE_PARAM_COLUMNS] + [float(axle.get(CONTACT_LENGTH_COLUMN, 0.0))]])
     out, trace = kernel.trace_stream(design.kernel_params(), drive == "mmr", np.zeros(1), np.array([speed_mps]),
                                      params, float(step_per_omega), 200_000)
     results = dict(zip(kernel.OUTPUT_NAMES, (float(x) for x in out[0])))
     results["bottomed_out"] = bool(out[0, kernel.O_BOTTOMED] > 0.5)
+    results["over_rating"] = bool(out[0, kernel.O_OVER_RATING] > 0.5)
     results["ledger_residual_j"] = ledger_residual(results)
     frame = pd.DataFrame(trace, columns=list(kernel.TRACE_NAMES))
     return results, pd.concat([frame, _after_crossing(frame, design, params[0], drive, tail_s)], ignore_index=True)
@@ -221,7 +277,7 @@ def _after_crossing(trace: pd.DataFrame, design: Design, axle: np.ndarray, drive
     t = np.arange(1, int(tail_s / 0.002) + 1) * 0.002
     me, cb = design.equivalent_mass_kg, design.electrical_damping_ns_per_m + design.mechanical_damping_ns_per_m
     w = last["generator_speed_mps"] * np.exp(-cb * t / me) if drive == "mmr" else np.zeros_like(t)
-    ms, mu, ks, cs, ku = axle
+    ms, mu, ks, cs, ku = axle[:5]
     a = np.array([[0, 1, 0, 0], [-ks / ms, -cs / ms, ks / ms, cs / ms], [0, 0, 0, 1],
                   [ks / mu, cs / mu, -(ks + ku) / mu, -cs / mu]])
     # velocities of the vehicle at the end of the active phase, from the last two trace rows
@@ -245,6 +301,9 @@ def _after_crossing(trace: pd.DataFrame, design: Design, axle: np.ndarray, drive
 
 
 def ledger_residual(r: Mapping[str, float]) -> float:
-    """Tire work + stored energy at the start - (electrical + mechanical + impact + stored at the end) [J]."""
+    """Tire work + stored energy at the start - (electrical + mechanical + impact + stored at the end) [J].
+
+    The clipped energy is part of the electrical energy (the brake resistor's share of the load's).
+    """
     return (r["tire_work_j"] + r["stored_start_j"] - r["energy_j"] - r["mechanical_loss_j"]
             - r["impact_loss_j"] - r["stored_end_j"])

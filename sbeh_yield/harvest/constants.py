@@ -3,10 +3,13 @@
 #: The generator drives the kernel has: the paper's mechanical motion rectifier, or a rigid rack.
 DRIVES = ("mmr", "rigid")
 
+#: The tire contact models: the paper's point follower, or a contact patch that envelops the profile.
+TIRES = ("point", "enveloping")
+
 DEFAULT_STEP_PER_OMEGA = 0.3
 """RK4 step x stiffest natural frequency; the tests check the kernel against the reference at this value."""
 
 MIN_SPEED_MPS = 0.3
 """Speeds below this (a crawl, ~1 km/h, or a stop on the bump) are simulated at this speed."""
 
-__all__ = ["DRIVES", "DEFAULT_STEP_PER_OMEGA", "MIN_SPEED_MPS"]
+__all__ = ["DRIVES", "TIRES", "DEFAULT_STEP_PER_OMEGA", "MIN_SPEED_MPS"]

@@ -27,6 +27,14 @@ or slipping) every force is linear in the state and the profile input is linear 
 * once the tire has left and the cover rests on the upper stop, the coasting generator decays
   in closed form until the next axle arrives (paper eq. 10).
 
+The enveloping tire (``A_PATCH`` > 0, docs/physics.md) is one smooth contact mode ``PATCH``:
+its force on the wheel and on the cover is a closed-form integral over the contact patch,
+continuous in the state, so it needs no contact events; the corners passed by both ends of
+the patch are step ends. The converter's energy within the ratings is summed per accepted
+step from the states (exact while the step stays on one piece of its power law); a step whose
+generator speed crosses a rating's kink is integrated piecewise on its interpolant (the
+voltage cut-off makes the integrand jump).
+
 Streams of axles (one per bump) are independent and run in parallel (``prange``); the cover
 and generator state carries from axle to axle within a stream.
 """
@@ -40,24 +48,28 @@ from numba import njit, prange
 
 GRAVITY_MPS2 = 9.80665
 
-# design parameter vector
-D_MB, D_KB, D_FP, D_X, D_ME, D_CE, D_CM, D_L1, D_L2, D_H, D_LOAD = range(11)
-N_DESIGN = 11
-# axle parameter vector
-A_MS, A_MU, A_KS, A_CS, A_KU = range(5)
-N_AXLE = 5
+# design parameter vector; the ratings are generator speeds referred to the cover [m/s] at which
+# the shaft speed, the converter's input voltage and its input current reach their limits, and
+# the converter's power limit [W] (infinite: no limit; see docs/physics.md, Ratings)
+(D_MB, D_KB, D_FP, D_X, D_ME, D_CE, D_CM, D_L1, D_L2, D_H, D_LOAD, D_W_SPEED, D_W_VOLTAGE, D_W_CURRENT,
+ D_P_MAX) = range(15)
+N_DESIGN = 15
+# axle parameter vector; A_PATCH is the tire's contact length [m], 0 for the point follower
+A_MS, A_MU, A_KS, A_CS, A_KU, A_PATCH = range(6)
+N_AXLE = 6
 # per-axle outputs
 (O_ENERGY, O_ENERGY_LOAD, O_PEAK_POWER, O_TIRE_WORK, O_MECH_LOSS, O_IMPACT_LOSS,
  O_STORED_START, O_STORED_END, O_BOTTOMED, O_BODY_ACCEL, O_ACTIVE_TIME, O_END_GEN_SPEED,
- O_ACTIVE_END_GEN_SPEED) = range(13)
-N_OUT = 13
+ O_ACTIVE_END_GEN_SPEED, O_CLIPPED, O_OVER_RATING) = range(15)
+N_OUT = 15
 OUTPUT_NAMES = ("energy_j", "energy_load_j", "peak_power_w", "tire_work_j", "mechanical_loss_j",
                 "impact_loss_j", "stored_start_j", "stored_end_j", "bottomed_out",
                 "body_peak_accel_mps2", "active_time_s", "end_generator_speed_mps",
-                "active_end_generator_speed_mps")
-OUTPUT_UNITS = ("J", "J", "W", "J", "J", "J", "J", "J", "", "m/s^2", "s", "m/s", "m/s")
+                "active_end_generator_speed_mps", "clipped_energy_j", "over_rating")
+OUTPUT_UNITS = ("J", "J", "W", "J", "J", "J", "J", "J", "", "m/s^2", "s", "m/s", "m/s", "J", "")
 
-# state vector: vehicle, cover, generator, and the integrated energy terms
+# state vector: vehicle, cover, generator, and the integrated energy terms (electrical,
+# mechanical, tire work); the converter's energy is summed per step (_converter_step_energy)
 S_YS, S_VS, S_YU, S_VU, S_XB, S_VB, S_W, S_EE, S_EM, S_WT = range(10)
 N_STATE = 10
 N_EVENTS = 6
@@ -65,7 +77,7 @@ EPS_X_M = 1e-12  # a cover surface within this of the road still carries the tir
 ZENO_V_MPS = 1e-4  # tire-cover relative speed below which alternating contact becomes FLUSH
 
 # discrete modes
-AIR, ROAD, COVER, FLUSH = 0, 1, 2, 3
+AIR, ROAD, COVER, FLUSH, PATCH = 0, 1, 2, 3, 4   # PATCH: the enveloping tire (one smooth mode)
 FREE, HELD_TOP, HELD_BOTTOM = 0, 1, 2
 # carried state between axles
 C_XB, C_VB, C_W, C_COVER, C_CLUTCH, C_SIGN = range(6)
@@ -83,8 +95,10 @@ MAX_ACTIVE_S = 20.0  # guard: no crossing keeps the cover busy this long
 
 # per-axle constants, precomputed once so the right-hand side has no divisions
 (P_KU, P_KS, P_CS, P_IMS, P_IMU, P_GU, P_D0, P_W0, P_FP, P_KB, P_IMB, P_IMBE, P_CB, P_CBME,
- P_CE, P_CM, P_HL1, P_H, P_L, P_X, P_V, P_MB, P_ME) = range(23)
-N_CONST = 23
+ P_CE, P_CM, P_HL1, P_H, P_L, P_X, P_V, P_MB, P_ME, P_A, P_KP, P_L1, P_SHCE, P_WV, P_WI, P_PMAX, P_WP1,
+ P_WP2, P_LOAD) = range(33)
+N_CONST = 33
+N_BREAKS = 8  # profile corners seen by the tire: 3 (point follower) or up to 8 (both patch ends)
 
 
 @njit(cache=True)
@@ -115,6 +129,78 @@ def _constants(dp, ap, V, c):
     c[P_V] = V
     c[P_MB] = dp[D_MB]
     c[P_ME] = dp[D_ME]
+    c[P_A] = 0.5 * ap[A_PATCH]
+    c[P_KP] = ap[A_KU] / ap[A_PATCH] if ap[A_PATCH] > 0.0 else 0.0
+    c[P_L1] = dp[D_L1]
+    c[P_SHCE] = dp[D_LOAD] * dp[D_CE]
+    c[P_WV] = dp[D_W_VOLTAGE]
+    c[P_WI] = dp[D_W_CURRENT]
+    c[P_PMAX] = dp[D_P_MAX]
+    c[P_LOAD] = dp[D_LOAD]
+    k = c[P_SHCE]
+    # generator speeds at which the uncapped load power, and the current-held power, reach pmax
+    c[P_WP1] = math.sqrt(dp[D_P_MAX] / k) if k > 0.0 else np.inf
+    wi = dp[D_W_CURRENT]
+    c[P_WP2] = dp[D_P_MAX] / (k * wi) if (k * wi > 0.0 and wi < np.inf) else np.inf
+
+
+@njit(cache=True, inline="always")
+def _converter_power(g, c):
+    """Power [W] the converter takes at generator speed ``g`` [m/s] within its ratings.
+
+    The load's share ``R_e / (R_i + R_e)`` of ``C_e g^2``, limited by the input current (above
+    ``P_WI`` the current is held: power linear in g) and the power rating, and zero above the
+    input-voltage limit ``P_WV`` (over-voltage protection disconnects it); the rest of the load
+    power goes to the brake resistor that keeps the generator loaded (docs/physics.md, Ratings).
+    """
+    if g > c[P_WV]:
+        return 0.0
+    return min(c[P_SHCE] * g * min(g, c[P_WI]), c[P_PMAX])
+
+
+@njit(cache=True, inline="always")
+def _patch_forces(t, xb, yu, c):
+    """Enveloping tire: (total tire force, force on the cover) [N].
+
+    A contact patch of length ``2a`` centred under the wheel, a uniform bed of radial springs
+    (``K_u / 2a`` per metre), each pressed onto the higher of the road and the cover surface
+    under it (docs/physics.md, Enveloping tire). Everything is linear between the profile's
+    corners, so the integral over the patch is exact in closed form.
+    """
+    xi = c[P_V] * t
+    a = c[P_A]
+    lo = xi - a
+    hi = xi + a
+    delta = c[P_D0] - yu                       # spring compression over the road level
+    slope = c[P_HL1]
+    l1 = c[P_L1]
+    L = c[P_L]
+    h = c[P_H]
+    # cover springs carry load where the cover is above the road AND compressed: p(u) > xb + theta
+    theta = max(0.0, -delta)
+    level = xb + theta
+    f_tc = 0.0
+    if level < h:
+        u1 = level / slope
+        p0 = max(lo, u1)
+        p1 = min(hi, l1)
+        if p1 > p0:   # rising ramp: compression delta + slope u - xb
+            f_tc += (p1 - p0) * (delta - xb + slope * 0.5 * (p0 + p1))
+        p0 = max(lo, l1)
+        p1 = min(hi, L - l1)
+        if p1 > p0:   # flat top
+            f_tc += (p1 - p0) * (delta + h - xb)
+        p0 = max(lo, L - l1)
+        p1 = min(hi, L - u1)
+        if p1 > p0:   # falling ramp: compression delta + slope (L - u) - xb
+            f_tc += (p1 - p0) * (delta - xb + slope * (L - 0.5 * (p0 + p1)))
+        f_tc *= c[P_KP]
+    f_road = 0.0
+    if delta > 0.0:
+        ua = xb / slope                        # the cover is above the road on (ua, L - ua)
+        inside = max(0.0, min(hi, L - ua) - max(lo, ua))
+        f_road = c[P_KP] * delta * (2.0 * a - inside)
+    return f_road + f_tc, f_tc
 
 
 @njit(cache=True, inline="always")
@@ -137,7 +223,9 @@ def _rates(ys, vs, yu, vu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, v
     dyu = 0.0
     dvu = 0.0
     if veh:
-        if contact == COVER:
+        if contact == PATCH:
+            f_t, f_tc = _patch_forces(t, xb, yu, c)
+        elif contact == COVER:
             f_t = c[P_KU] * (c[P_D0] + _profile(t, c) - xb - yu)
             f_tc = f_t
         elif contact == FLUSH:
@@ -200,6 +288,8 @@ def _cover_force_x(yu, xb, vb, t, c, contact, veh, mmr, engaged):
     """Tire force on the cover [N] in the given contact mode (unclamped, for events)."""
     if not veh:
         return 0.0
+    if contact == PATCH:
+        return _patch_forces(t, xb, yu, c)[1]
     if contact == FLUSH:
         return _flush_force_x(xb, vb, c, mmr, engaged)
     if contact != COVER:
@@ -248,6 +338,8 @@ def _events_x(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh):
             need = _flush_force_x(xb, vb, c, mmr, engaged)
             g1 = need                          # the springs alone would lift the cover: road
             g5 = c[P_KU] * (d0 - yu) - need    # the tire cannot hold it flush: cover
+        elif contact == PATCH:
+            pass                               # the patch force is continuous: no contact events
         else:
             g0 = -(d0 + max(z_c, 0.0) - yu)    # tire lands
     f_tc = _cover_force_x(yu, xb, vb, t, c, contact, veh, mmr, engaged)
@@ -521,6 +613,152 @@ def _hit_stop(s, dp, mmr, engaged, lower):
     return u_before - _stored(s, dp, mmr)
 
 
+# Gauss-Legendre nodes and weights on [0, 1], 4 points
+_GL_X = (0.0694318442029737, 0.3300094782075719, 0.6699905217924281, 0.9305681557970263)
+_GL_W = (0.1739274225687269, 0.3260725774312731, 0.3260725774312731, 0.1739274225687269)
+
+
+@njit(cache=True, inline="always")
+def _gen_speed_at(s0, f0, s1, f1, h, theta, mmr):
+    """Generator speed [m/s] on the step's cubic Hermite interpolant at fraction theta."""
+    return _hermite(s0, f0, s1, f1, h, theta, S_W) if mmr else abs(_hermite(s0, f0, s1, f1, h, theta, S_VB))
+
+
+@njit(cache=True, inline="always")
+def _converter_step_energy(s0, f0, s1, f1, h, mmr, c):
+    """Converter energy [J] over one accepted step.
+
+    The converter's power is a kinked (current and power limits) and, at the voltage limit,
+    discontinuous function of the generator speed. On a step within one piece of that law the
+    energy is exact from the states: the load's share of the step's electrical energy (below
+    every limit), ``P_max h`` (power held) or 0 (cut off); a step whose end speeds straddle a
+    kink is split where the interpolated speed crosses it (bisection on the cubic Hermite) and
+    each piece integrated by 4-point Gauss-Legendre, as is a step with the current held.
+    """
+    g0 = s0[S_W] if mmr else abs(s0[S_VB])
+    g1 = s1[S_W] if mmr else abs(s1[S_VB])
+    lo = min(g0, g1)
+    hi = max(g0, g1)
+    kinks = (c[P_WV], c[P_WI], c[P_WP1], c[P_WP2])
+    if not (lo < kinks[0] < hi or lo < kinks[1] < hi or lo < kinks[2] < hi or lo < kinks[3] < hi):
+        # one piece of the power law on the whole step
+        gm = 0.5 * (lo + hi)
+        if gm > c[P_WV]:
+            return 0.0
+        k = c[P_SHCE]
+        quad = k * gm * gm
+        lin = k * gm * c[P_WI]
+        if quad <= lin and quad <= c[P_PMAX]:
+            return c[P_LOAD] * (s1[S_EE] - s0[S_EE])     # P = share C_e g^2: the load's share
+        if lin > c[P_PMAX]:
+            return c[P_PMAX] * h
+    return _converter_pieces(s0, f0, s1, f1, h, mmr, c, g0, lo, hi, kinks)
+
+
+@njit(cache=True)
+def _converter_pieces(s0, f0, s1, f1, h, mmr, c, g0, lo, hi, kinks):
+    """:func:`_converter_step_energy` of a step across kinks: split at them, Gauss on each piece."""
+    cuts = np.empty(6)
+    n = 1
+    cuts[0] = 0.0
+    for wk in kinks:
+        if lo < wk < hi:
+            a = 0.0
+            b = 1.0
+            ga = g0 - wk
+            for _ in range(40):
+                m = 0.5 * (a + b)
+                gm = _gen_speed_at(s0, f0, s1, f1, h, m, mmr) - wk
+                if (gm > 0.0) == (ga > 0.0):
+                    a = m
+                    ga = gm
+                else:
+                    b = m
+            cuts[n] = 0.5 * (a + b)
+            n += 1
+    cuts[n] = 1.0
+    n += 1
+    for i in range(1, n):   # insertion sort of at most six values
+        v = cuts[i]
+        j = i - 1
+        while j >= 0 and cuts[j] > v:
+            cuts[j + 1] = cuts[j]
+            j -= 1
+        cuts[j + 1] = v
+    e = 0.0
+    for j in range(n - 1):
+        x0 = cuts[j]
+        dx = cuts[j + 1] - x0
+        if dx <= 0.0:
+            continue
+        for q in range(4):
+            e += _GL_W[q] * dx * _converter_power(_gen_speed_at(s0, f0, s1, f1, h, x0 + _GL_X[q] * dx, mmr), c)
+    return e * h
+
+
+@njit(cache=True)
+def _corner_times(l1, l2, a, V, bp):
+    """Times [s] (sorted into ``bp``, their number returned) at which an end of the tire's contact
+    (the point itself for ``a = 0``) passes a corner of the profile; the clock starts at -a / V."""
+    L = 2.0 * l1 + l2
+    n = 0
+    if a > 0.0:
+        for x in (0.0, l1, l1 + l2, L):
+            for e in (-a, a):
+                if x + e > -a:    # all but the start itself
+                    bp[n] = (x + e) / V
+                    n += 1
+    else:
+        for x in (l1, l1 + l2, L):
+            bp[n] = x / V
+            n += 1
+    for i in range(1, n):   # insertion sort of a handful of values
+        v = bp[i]
+        j = i - 1
+        while j >= 0 and bp[j] > v:
+            bp[j + 1] = bp[j]
+            j -= 1
+        bp[j + 1] = v
+    return n
+
+
+@njit(cache=True)
+def _converter_energy_coasting(w1, w2, tau, c):
+    """Energy [J] the converter takes while the generator coasts from ``w1`` down to ``w2`` with
+    time constant ``tau`` [s]: ``tau * integral_{w2}^{w1} P(w) / w dw`` (w = w1 exp(-t / tau)),
+    in closed form on each piece of :func:`_converter_power` between its kinks."""
+    k = c[P_SHCE]
+    wi = c[P_WI]
+    pmax = c[P_PMAX]
+    knots = np.empty(6)
+    knots[0] = w2
+    knots[1] = min(max(wi, w2), w1)
+    knots[2] = min(max(c[P_WV], w2), w1)
+    knots[3] = min(max(math.sqrt(pmax / k) if k > 0.0 else np.inf, w2), w1)
+    w_both = pmax / (k * wi) if (k * wi > 0.0 and wi < np.inf) else np.inf   # current-held power reaches pmax
+    knots[4] = min(max(w_both, w2), w1)
+    knots[5] = w1
+    knots.sort()
+    e = 0.0
+    for j in range(5):
+        lo = knots[j]
+        hi = knots[j + 1]
+        if hi <= lo:
+            continue
+        mid = 0.5 * (lo + hi)
+        if mid > c[P_WV]:
+            continue
+        quad = k * mid * mid
+        lin = k * mid * wi
+        if quad <= lin and quad <= pmax:
+            e += 0.5 * k * (hi * hi - lo * lo)          # P = k w^2
+        elif lin <= pmax:
+            e += k * wi * (hi - lo)                     # P = k wi w (current held)
+        else:
+            e += pmax * math.log(hi / lo)               # P = pmax
+    return tau * e
+
+
 @njit(cache=True)
 def _stored(s, dp, mmr):
     """Energy stored in springs, cover and generator [J]."""
@@ -563,6 +801,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
     f0 = w[1]
     f1 = w[2]
     s1 = w[3]
+    bp = w[4]
     tmp = w[7]
     g0 = w[8]
     g1 = w[9]
@@ -586,8 +825,13 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
     engaged = carry[C_CLUTCH] > 0.5
     sgn = carry[C_SIGN]
     u_start = _stored(s, dp, mmr)
+    e_conv = 0.0    # energy the converter takes within its ratings [J]
     veh = True
-    contact = COVER if (s[S_XB] <= 0.0) else ROAD
+    a = c[P_A]
+    if a > 0.0:
+        contact = PATCH
+    else:
+        contact = COVER if (s[S_XB] <= 0.0) else ROAD
     impact = 0.0
     bottomed = 0.0
     peak_p = ce * (s[S_W] * s[S_W] if mmr else s[S_VB] * s[S_VB])
@@ -596,13 +840,18 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
     h_free = step_per_omega / _omega_cover(dp)
     t_lim = t_next - t_arr
     t_guard = L / V + MAX_ACTIVE_S
-    bps = (l1 / V, (l1 + l2) / V, L / V)
-    t = 0.0
+    # the tire reaches the cover when its contact's leading end does: t0 = -a / V (0 for a point)
+    t0 = -a / V
+    n_bp = _corner_times(l1, l2, a, V, bp)
+    # as a tuple (registers, not the scratch array the states live in), padded with infinity
+    bps = (bp[0], bp[1], bp[2], bp[3] if n_bp > 3 else np.inf, bp[4] if n_bp > 4 else np.inf,
+           bp[5] if n_bp > 5 else np.inf, bp[6] if n_bp > 6 else np.inf, bp[7] if n_bp > 7 else np.inf)
+    t = t0
     # mode consistency at the start (a held cover may be released by the new tire at once)
     need_check = True
     nt = n_trace
     cap = trace.shape[0]
-    t_leave = bps[2]
+    t_leave = (L + a) / V
     # after an event the step may not exceed twice the time since the event before it, doubling
     # with every step: a burst of switches (contact chatter) is resolved, a lone event costs nothing
     h_cap = np.inf
@@ -653,7 +902,9 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             trace[nt, T_W] = s[S_W] if mmr else abs(s[S_VB])
             trace[nt, T_YS] = s[S_YS]
             trace[nt, T_YU] = s[S_YU]
-            if veh:
+            if veh and contact == PATCH:   # the height a point follower would need for the same tire force
+                trace[nt, T_SURFACE] = _patch_forces(t, s[S_XB], s[S_YU], c)[0] / c[P_KU] - c[P_D0] + s[S_YU]
+            elif veh:
                 z_c = _profile(t, c) - s[S_XB]
                 trace[nt, T_SURFACE] = z_c if contact == COVER else (max(z_c, 0.0) if contact == AIR else 0.0)
             else:
@@ -722,6 +973,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
                             theta_min = th
                             first = k
         if first < 0:
+            e_conv += _converter_step_energy(s, f0, s1, f1, h, mmr, c)
             p_in = _peak_inside(s, f0, s1, f1, h, mmr, ce)
             if p_in > peak_p:
                 peak_p = p_in
@@ -760,6 +1012,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             first = again
             he *= th_again
         # the power just before the switch (an impact stops a rigid generator dead)
+        e_conv += _converter_step_energy(s, f0, s1, f1, he, mmr, c)
         p_in = max(_peak_inside(s, f0, s1, f1, he, mmr, ce),
                    ce * (s1[S_W] * s1[S_W] if mmr else s1[S_VB] * s1[S_VB]))
         if p_in > peak_p:
@@ -819,7 +1072,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
     # closed-form coasting of the generator until the next arrival (or for good)
     e_elec = s[S_EE]
     e_mech = s[S_EM]
-    t_active = t
+    t_active = t - t0
     out[O_ACTIVE_END_GEN_SPEED] = s[S_W] if mmr else abs(s[S_VB])
     if (not veh) and cover == HELD_TOP and mmr and s[S_W] > 0.0:
         w1 = s[S_W]
@@ -829,8 +1082,14 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
         e_elec += de * ce / cb
         e_mech += de * (cb - ce) / cb
         s[S_W] = w1 * math.sqrt(decay)
+        e_conv += _converter_energy_coasting(w1, s[S_W], me / cb, c)
+    g_peak = math.sqrt(peak_p / ce) if ce > 0.0 else 0.0
+    w_power = math.sqrt(dp[D_P_MAX] / c[P_SHCE]) if c[P_SHCE] > 0.0 else np.inf
+    over = g_peak > min(dp[D_W_SPEED], dp[D_W_VOLTAGE], dp[D_W_CURRENT], w_power)
     out[O_ENERGY] = e_elec
-    out[O_ENERGY_LOAD] = e_elec * dp[D_LOAD]
+    out[O_ENERGY_LOAD] = e_conv
+    out[O_CLIPPED] = max(e_elec * dp[D_LOAD] - e_conv, 0.0)
+    out[O_OVER_RATING] = 1.0 if over else 0.0
     out[O_PEAK_POWER] = peak_p
     out[O_TIRE_WORK] = s[S_WT]
     out[O_MECH_LOSS] = e_mech
@@ -848,6 +1107,26 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
     carry[C_CLUTCH] = 1.0 if engaged else 0.0
     carry[C_SIGN] = sgn
     return nt
+
+
+@njit(cache=True)
+def _check_shapes(design_params, axle_params):
+    """Refuse parameter rows of the wrong length (the kernel reads them without bounds checks)."""
+    if design_params.shape[-1] != N_DESIGN:
+        raise ValueError("design_params rows must have N_DESIGN values (kernel.D_* indices)")
+    if axle_params.shape[-1] != N_AXLE:
+        raise ValueError("axle_params rows must have N_AXLE values (kernel.A_* indices)")
+
+
+@njit(cache=True, inline="always")
+def _next_start(arrival_s, speed_mps, axle_params, i, end):
+    """When axle i's interval ends [s]: the next axle's tire reaches the cover (its contact's
+    leading end, half its contact length before the wheel centre), not before axle i's own start."""
+    if i + 1 >= end:
+        return np.inf
+    start_next = arrival_s[i + 1] - 0.5 * axle_params[i + 1, A_PATCH] / speed_mps[i + 1]
+    start_this = arrival_s[i] - 0.5 * axle_params[i, A_PATCH] / speed_mps[i]
+    return max(start_next, start_this)
 
 
 @njit(cache=True, parallel=True)
@@ -868,7 +1147,7 @@ def simulate_streams(offsets, design_params, mmr, arrival_s, speed_mps, axle_par
         Axle speed over the bump [m/s], > 0.
     axle_params : float64[n_axles, N_AXLE]
         Sprung and unsprung mass [kg], suspension stiffness [N/m] and damping [N s/m], tire
-        stiffness [N/m] of the axle (``A_*`` indices).
+        stiffness [N/m] and contact length [m] (0: point follower) of the axle (``A_*`` indices).
     step_per_omega : float
         RK4 step times the stiffest natural frequency (0.1-0.3 is accurate).
 
@@ -877,6 +1156,7 @@ def simulate_streams(offsets, design_params, mmr, arrival_s, speed_mps, axle_par
     float64[n_axles, N_OUT]
         Per-axle results (``O_*`` indices, names in ``OUTPUT_NAMES``).
     """
+    _check_shapes(design_params, axle_params)
     n_b = offsets.shape[0] - 1
     out = np.zeros((arrival_s.shape[0], N_OUT))
     for b in prange(n_b):
@@ -888,7 +1168,7 @@ def simulate_streams(offsets, design_params, mmr, arrival_s, speed_mps, axle_par
         consts = np.zeros(N_CONST)
         dp = design_params[b]
         for i in range(offsets[b], offsets[b + 1]):
-            t_next = arrival_s[i + 1] if i + 1 < offsets[b + 1] else np.inf
+            t_next = _next_start(arrival_s, speed_mps, axle_params, i, offsets[b + 1])
             _simulate_axle(dp, mmr[b], arrival_s[i], speed_mps[i], axle_params[i], t_next, carry,
                            out[i], step_per_omega, no_trace, 0, scratch, consts)
     return out
@@ -913,6 +1193,7 @@ def trace_stream(design_params, mmr, arrival_s, speed_mps, axle_params, step_per
 
     Returns ``(out, trace)`` with ``trace`` float64[n_rows, N_TRACE] (``T_*`` columns).
     """
+    _check_shapes(design_params, axle_params)
     n = arrival_s.shape[0]
     out = np.zeros((n, N_OUT))
     trace = np.zeros((capacity, N_TRACE))
@@ -923,7 +1204,7 @@ def trace_stream(design_params, mmr, arrival_s, speed_mps, axle_params, step_per
     carry[C_SIGN] = 1.0
     nt = 0
     for i in range(n):
-        t_next = arrival_s[i + 1] if i + 1 < n else np.inf
+        t_next = _next_start(arrival_s, speed_mps, axle_params, i, n)
         nt = _simulate_axle(design_params, mmr, arrival_s[i], speed_mps[i], axle_params[i], t_next,
                             carry, out[i], step_per_omega, trace, nt, scratch, consts)
     return out, trace[:nt]
@@ -936,6 +1217,7 @@ def fresh_crossings(design_params, mmr, speed_mps, axle_params, start_gen_speed_
 
     Used to build the crossing tables (``sbeh_yield.tables``). Returns float64[n, N_OUT].
     """
+    _check_shapes(design_params, axle_params)
     n = speed_mps.shape[0]
     out = np.zeros((n, N_OUT))
     for i in prange(n):

@@ -24,7 +24,11 @@ _SECTIONS = {
                   "torque_constant_nm_per_a", "voltage_constant_v_s_per_rad", "internal_resistance_ohm",
                   "load_resistance_ohm", "mechanical_damping_ratio"),
     "electronics": ("power_electronics_efficiency",),
+    "ratings": ("generator_max_speed_rpm", "converter_max_voltage_v", "converter_max_current_a",
+                "converter_max_power_w"),
 }
+#: Sections a design may leave out (their fields keep the Design's defaults).
+_OPTIONAL_SECTIONS = ("ratings",)
 _NONNEGATIVE = {"preload_n", "top_length_m", "pinion_inertia_kg_m2", "coupling_inertia_kg_m2",
                 "flywheel_inertia_kg_m2", "internal_resistance_ohm", "mechanical_damping_ratio"}
 PROFILE_SHAPES = ("trapezoid",)
@@ -56,6 +60,11 @@ class Design:
     mechanical_damping_ratio: float
     power_electronics_efficiency: float
     profile_shape: str = "trapezoid"
+    # ratings (docs/physics.md, Ratings); infinity: no limit
+    generator_max_speed_rpm: float = math.inf
+    converter_max_voltage_v: float = math.inf
+    converter_max_current_a: float = math.inf
+    converter_max_power_w: float = math.inf
 
     @property
     def equivalent_mass_kg(self) -> float:
@@ -83,6 +92,28 @@ class Design:
         return self.load_resistance_ohm / (self.internal_resistance_ohm + self.load_resistance_ohm)
 
     @property
+    def current_per_speed_a_s_per_m(self) -> float:
+        """Generator current per cover-referred generator speed [A s/m]: K_g n / (r (R_i + R_e))."""
+        return (self.voltage_constant_v_s_per_rad * self.gear_ratio
+                / (self.pinion_radius_m * (self.internal_resistance_ohm + self.load_resistance_ohm)))
+
+    @property
+    def rated_speed_mps(self) -> float:
+        """Generator speed referred to the cover [m/s] at the generator's maximum shaft speed."""
+        return self.generator_max_speed_rpm * 2.0 * math.pi / 60.0 * self.pinion_radius_m / self.gear_ratio
+
+    @property
+    def voltage_limit_speed_mps(self) -> float:
+        """Generator speed referred to the cover [m/s] at which the converter's input voltage
+        (the load's ``R_e I``) reaches its maximum."""
+        return self.converter_max_voltage_v / (self.load_resistance_ohm * self.current_per_speed_a_s_per_m)
+
+    @property
+    def current_limit_speed_mps(self) -> float:
+        """Generator speed referred to the cover [m/s] at which the current reaches the converter's maximum."""
+        return self.converter_max_current_a / self.current_per_speed_a_s_per_m
+
+    @property
     def bump_length_m(self) -> float:
         """Length of the cover along the road, L = 2 l1 + l2 [m]."""
         return 2.0 * self.ramp_length_m + self.top_length_m
@@ -108,6 +139,10 @@ class Design:
         p[k.D_L2] = self.top_length_m
         p[k.D_H] = self.height_m
         p[k.D_LOAD] = self.load_share
+        p[k.D_W_SPEED] = self.rated_speed_mps
+        p[k.D_W_VOLTAGE] = self.voltage_limit_speed_mps
+        p[k.D_W_CURRENT] = self.current_limit_speed_mps
+        p[k.D_P_MAX] = self.converter_max_power_w
         return p
 
 
@@ -135,6 +170,8 @@ def load_design(name_or_path: str | Path = "paper-prototype") -> Design:
     values: dict[str, float | str] = {}
     for section, keys in _SECTIONS.items():
         table = raw.get(section)
+        if section in _OPTIONAL_SECTIONS and table is None:
+            continue   # no [ratings]: no limits (the Design's defaults, infinity)
         if not isinstance(table, dict):
             raise InputError("missing section", file=path, field=section)
         check_keys(table, keys, file=path, where=section)

@@ -43,6 +43,11 @@ from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
 
 AXLE_KEYS = ("sprung_mass_kg", "unsprung_mass_kg", "suspension_stiffness_n_per_m",
              "suspension_damping_ns_per_m", "tire_stiffness_n_per_m")
+#: Text keys of an axle model's ``[axle]`` table and their allowed values (docs/physics.md).
+AXLE_CHOICES = {"suspension": ("steel", "air"), "tire": ("point", "enveloping")}
+#: The tire's unloaded radius [m] (sets the contact length of the enveloping tire; its plausible
+#: range is ``axle.tire_unloaded_radius_m`` of :mod:`sbeh_yield.bounds`).
+TIRE_RADIUS_KEY = "tire_unloaded_radius_m"
 CLASS_KEYS = ("description", "vclasses", "length_m", "curb_mass_kg", "mass_range_kg", "mass_shape",
               "axle_offsets_m", "load_shares_empty", "load_shares_laden", "axle_models")
 SBEH_PARAMS = ("sbeh.class", "sbeh.mass_kg", "sbeh.mass_range_kg", "sbeh.axle_offsets_m",
@@ -65,7 +70,11 @@ _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9_.-]*$")
 class AxleModel:
     """One axle: the paper's quarter car doubled for its two wheels (one wheel on a motorcycle).
 
-    ``sprung_mass_kg`` is a reference value; in a crossing the axle load decides the sprung mass.
+    ``sprung_mass_kg`` is the reference load at which ``suspension_stiffness_n_per_m`` and
+    ``suspension_damping_ns_per_m`` hold; in a crossing the axle load decides the sprung mass
+    and ``suspension`` how the suspension follows it (:func:`sbeh_yield.harvest.tire.axle_at_load`).
+    ``tire`` is the contact model (``point``: the paper's point follower; ``enveloping``: a
+    contact patch whose length follows from ``tire_unloaded_radius_m`` and the tire deflection).
     """
 
     name: str
@@ -74,6 +83,9 @@ class AxleModel:
     suspension_stiffness_n_per_m: float
     suspension_damping_ns_per_m: float
     tire_stiffness_n_per_m: float
+    suspension: str = "steel"
+    tire: str = "point"
+    tire_unloaded_radius_m: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -139,10 +151,17 @@ def load_axle_model(name_or_path: str) -> AxleModel:
         if not isinstance(doc.get(table), dict):
             raise InputError("missing table", file=path, field=f"[{table}]")
     axle, sources = doc["axle"], doc["sources"]
-    check_keys(axle, AXLE_KEYS, file=path, where="axle")
-    check_keys(sources, AXLE_KEYS, file=path, where="sources")
-    values = {k: number(axle, k, file=path, where="axle", positive=True) for k in AXLE_KEYS}
-    for key in AXLE_KEYS:
+    keys = AXLE_KEYS + tuple(AXLE_CHOICES) + (TIRE_RADIUS_KEY,)
+    check_keys(axle, keys, file=path, where="axle")
+    check_keys(sources, keys, file=path, where="sources")
+    values: dict = {k: number(axle, k, file=path, where="axle", positive=True) for k in AXLE_KEYS}
+    for key, allowed in AXLE_CHOICES.items():
+        value = axle.get(key)
+        if value not in allowed:
+            raise InputError(f"must be one of {', '.join(allowed)}, got {value!r}", file=path, field=f"axle.{key}")
+        values[key] = value
+    values[TIRE_RADIUS_KEY] = number(axle, TIRE_RADIUS_KEY, file=path, where="axle", positive=True)
+    for key in keys:
         src = sources.get(key)
         if not isinstance(src, str) or not src.strip():
             raise InputError("every [axle] value needs a source string", file=path, field=f"sources.{key}")

@@ -21,7 +21,8 @@ DPI = 120
 _LABELS = {
     "tire_work_wh": "tire work\n(resource)", "mechanical_loss_wh": "mechanical\ndamping",
     "impact_loss_wh": "impacts", "cover_stored_change_wh": "cover energy\nleft",
-    "winding_loss_wh": "generator\nwinding", "power_electronics_loss_wh": "power\nelectronics",
+    "winding_loss_wh": "generator\nwinding", "clipped_energy_wh": "ratings\n(brake resistor)",
+    "power_electronics_loss_wh": "power\nelectronics",
     "battery_spilled_wh": "battery\nfull (spilt)", "battery_charge_loss_wh": "battery\ncharge",
     "battery_self_discharge_wh": "battery self-\ndischarge", "battery_discharge_loss_wh": "battery\ndischarge",
     "battery_stored_change_wh": "battery energy\nleft", "used_wh": "used by\nthe device",

@@ -347,7 +347,8 @@ def calibrate(trace: pd.DataFrame, design: str | Path, fit: str | Sequence[str],
         everything not fitted stays as it is.
     fit : names of :data:`PARAMETERS` (``"a,b"`` or a list).
     speed_mps : vehicle speed over the bump [m/s].
-    axle : the five axle parameters (:data:`sbeh_yield.harvest.axles.AXLE_PARAM_COLUMNS`).
+    axle : the five axle parameters (:data:`sbeh_yield.harvest.axles.AXLE_PARAM_COLUMNS`) and optionally
+        ``contact_length_m`` (the enveloping tire; 0 or absent: the point follower).
     drive : ``"mmr"`` or ``"rigid"``.
     starts : number of starting points: the base design and ``starts - 1`` more spread over a
         factor of :data:`START_FACTOR` around it (the fit is local; the best end is kept).
@@ -660,15 +661,21 @@ def calibrated_toml(design: str | Path, fitted: Design, table: pd.DataFrame, par
 
 
 def axle_for_load(name: str, axle_load_kg: float | None, *, field: str = "axle_load_kg") -> dict[str, float]:
-    """The five axle parameters of axle model ``name`` with its sprung mass set by the static load."""
+    """The axle parameters of axle model ``name`` at the static load (default: its reference
+    load): the sprung mass set by the load, the suspension following it by its spring type, and
+    the model's own tire (``contact_length_m``, 0 for the point follower)."""
+    from sbeh_yield.harvest import kernel
+    from sbeh_yield.harvest.axles import CONTACT_LENGTH_COLUMN, model_params
     from sbeh_yield.inputs.vehicles import load_axle_model
 
     m = load_axle_model(name)
-    axle = {c: float(getattr(m, c)) for c in AXLE_PARAM_COLUMNS}
-    if axle_load_kg is not None:
-        if not (isinstance(axle_load_kg, (int, float)) and math.isfinite(axle_load_kg)) \
-                or axle_load_kg <= m.unsprung_mass_kg:
-            raise InputError(f"must exceed the unsprung mass {m.unsprung_mass_kg:g} kg of {name}, got {axle_load_kg!r}",
-                             field=field)
-        axle["sprung_mass_kg"] = float(axle_load_kg) - m.unsprung_mass_kg
+    if axle_load_kg is None:
+        axle_load_kg = m.sprung_mass_kg + m.unsprung_mass_kg
+    elif not (isinstance(axle_load_kg, (int, float)) and math.isfinite(axle_load_kg)) \
+            or axle_load_kg <= m.unsprung_mass_kg:
+        raise InputError(f"must exceed the unsprung mass {m.unsprung_mass_kg:g} kg of {name}, got {axle_load_kg!r}",
+                         field=field)
+    row = model_params(m, [float(axle_load_kg)], source=field)[0]
+    axle = {c: float(row[j]) for j, c in enumerate(AXLE_PARAM_COLUMNS)}
+    axle[CONTACT_LENGTH_COLUMN] = float(row[kernel.A_PATCH])
     return axle
