@@ -69,7 +69,7 @@ OUTPUT_NAMES = ("energy_j", "energy_load_j", "peak_power_w", "tire_work_j", "mec
 OUTPUT_UNITS = ("J", "J", "W", "J", "J", "J", "J", "J", "", "m/s^2", "s", "m/s", "m/s", "J", "")
 
 # state vector: vehicle, cover, generator, and the integrated energy terms (electrical,
-# mechanical, tire work); the converter's energy is summed per step (_converter_step_energy)
+# mechanical, tire work); the converter's energy is summed per step (_converter_excess)
 S_YS, S_VS, S_YU, S_VU, S_XB, S_VB, S_W, S_EE, S_EM, S_WT = range(10)
 N_STATE = 10
 N_EVENTS = 6
@@ -96,8 +96,11 @@ MAX_ACTIVE_S = 20.0  # guard: no crossing keeps the cover busy this long
 # per-axle constants, precomputed once so the right-hand side has no divisions
 (P_KU, P_KS, P_CS, P_IMS, P_IMU, P_GU, P_D0, P_W0, P_FP, P_KB, P_IMB, P_IMBE, P_CB, P_CBME,
  P_CE, P_CM, P_HL1, P_H, P_L, P_X, P_V, P_MB, P_ME, P_A, P_KP, P_L1, P_SHCE, P_WV, P_WI, P_PMAX, P_WP1,
- P_WP2, P_LOAD) = range(33)
-N_CONST = 33
+ P_WP2, P_LOAD, P_RATED, P_K1, P_K2, P_K3, P_Q0, P_Q1, P_Q2, P_Q3, P_B0, P_B1, P_B2, P_B3, P_C0, P_C1, P_C2,
+ P_C3) = range(49)
+N_CONST = 49
+# The converter's power law within the ratings as pieces between its kinks ``P_K1 <= P_K2 <= P_K3``
+# (generator speeds [m/s], infinity-padded): on piece j, ``P = P_Qj C_e g^2 + P_Bj g + P_Cj``.
 N_BREAKS = 8  # profile corners seen by the tire: 3 (point follower) or up to 8 (both patch ends)
 
 
@@ -142,20 +145,54 @@ def _constants(dp, ap, V, c):
     c[P_WP1] = math.sqrt(dp[D_P_MAX] / k) if k > 0.0 else np.inf
     wi = dp[D_W_CURRENT]
     c[P_WP2] = dp[D_P_MAX] / (k * wi) if (k * wi > 0.0 and wi < np.inf) else np.inf
+    _converter_pieces_law(c)
 
 
-@njit(cache=True, inline="always")
-def _converter_power(g, c):
-    """Power [W] the converter takes at generator speed ``g`` [m/s] within its ratings.
+@njit(cache=True)
+def _converter_pieces_law(c):
+    """The converter's power law as at most four polynomial pieces (read by :func:`_converter_law`).
 
-    The load's share ``R_e / (R_i + R_e)`` of ``C_e g^2``, limited by the input current (above
-    ``P_WI`` the current is held: power linear in g) and the power rating, and zero above the
-    input-voltage limit ``P_WV`` (over-voltage protection disconnects it); the rest of the load
-    power goes to the brake resistor that keeps the generator loaded (docs/physics.md, Ratings).
+    Below the current limit ``P_WI`` the converter takes the load's share ``k g^2`` (``k = P_SHCE``),
+    above it ``k P_WI g`` (current held), capped at ``P_PMAX``; above the voltage limit ``P_WV``
+    nothing. So the pieces are: quadratic up to ``min(P_WI, P_WP1)``; linear up to ``P_WP2`` if the
+    current limit comes first; constant ``P_PMAX``; zero above ``P_WV`` (each cut at ``P_WV``).
+    ``P_RATED`` is 1 when any limit is finite (else the converter takes the whole load share).
     """
-    if g > c[P_WV]:
-        return 0.0
-    return min(c[P_SHCE] * g * min(g, c[P_WI]), c[P_PMAX])
+    wv = c[P_WV]
+    wi = c[P_WI]
+    k = c[P_SHCE]
+    pmax = c[P_PMAX]
+    c[P_RATED] = 1.0 if (wv < np.inf or wi < np.inf or pmax < np.inf) else 0.0
+    # (upper end, quadratic share, linear coefficient, constant) of each piece below wv
+    if wi <= c[P_WP1]:
+        ends = (wi, c[P_WP2], np.inf)
+        laws = ((c[P_LOAD], 0.0, 0.0), (0.0, k * wi, 0.0), (0.0, 0.0, pmax))
+    else:
+        ends = (c[P_WP1], np.inf, np.inf)
+        laws = ((c[P_LOAD], 0.0, 0.0), (0.0, 0.0, pmax), (0.0, 0.0, pmax))
+    c[P_K1] = np.inf
+    c[P_K2] = np.inf
+    c[P_K3] = np.inf
+    n = 0
+    lo = 0.0
+    for j in range(3):
+        q, b, c0 = laws[j]
+        if lo >= wv:
+            break
+        c[P_Q0 + n] = q
+        c[P_B0 + n] = b
+        c[P_C0 + n] = c0
+        end = min(ends[j], wv)
+        if end >= np.inf:
+            n += 1
+            break
+        c[P_K1 + n] = end
+        n += 1
+        lo = end
+    for j in range(n, 4):   # above the last kink: the voltage cut-off (or nothing if none)
+        c[P_Q0 + j] = 0.0
+        c[P_B0 + j] = 0.0
+        c[P_C0 + j] = 0.0
 
 
 @njit(cache=True, inline="always")
@@ -211,7 +248,7 @@ def _profile(t, c):
 
 
 @njit(cache=True, inline="always")
-def _rates(ys, vs, yu, vu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh):
+def _rates(ys, vs, yu, vu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh, patch):
     """Right-hand side of the frozen-mode ODE (docs/physics.md) as a tuple in ``S_*`` order.
 
     Scalars in, a tuple out: numba keeps them in registers (arrays that may alias cost a
@@ -223,7 +260,7 @@ def _rates(ys, vs, yu, vu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, v
     dyu = 0.0
     dvu = 0.0
     if veh:
-        if contact == PATCH:
+        if patch is not None and contact == PATCH:
             f_t, f_tc = _patch_forces(t, xb, yu, c)
         elif contact == COVER:
             f_t = c[P_KU] * (c[P_D0] + _profile(t, c) - xb - yu)
@@ -262,10 +299,10 @@ def _rates(ys, vs, yu, vu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, v
 
 
 @njit(cache=True, inline="always")
-def _deriv(s, t, c, mmr, contact, cover, engaged, sgn, veh, f):
+def _deriv(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f):
     """Right-hand side of the frozen-mode ODE at state ``s`` into ``f``."""
     r = _rates(s[S_YS], s[S_VS], s[S_YU], s[S_VU], s[S_XB], s[S_VB], s[S_W], t, c, mmr, contact, cover, engaged,
-               sgn, veh)
+               sgn, veh, patch)
     for i in range(N_STATE):
         f[i] = r[i]
 
@@ -284,11 +321,11 @@ def _flush_force(s, c, mmr, engaged):
 
 
 @njit(cache=True, inline="always")
-def _cover_force_x(yu, xb, vb, t, c, contact, veh, mmr, engaged):
+def _cover_force_x(yu, xb, vb, t, c, contact, veh, patch, mmr, engaged):
     """Tire force on the cover [N] in the given contact mode (unclamped, for events)."""
     if not veh:
         return 0.0
-    if contact == PATCH:
+    if patch is not None and contact == PATCH:
         return _patch_forces(t, xb, yu, c)[1]
     if contact == FLUSH:
         return _flush_force_x(xb, vb, c, mmr, engaged)
@@ -298,9 +335,9 @@ def _cover_force_x(yu, xb, vb, t, c, contact, veh, mmr, engaged):
 
 
 @njit(cache=True, inline="always")
-def _cover_force(s, t, c, contact, veh, mmr, engaged):
+def _cover_force(s, t, c, contact, veh, patch, mmr, engaged):
     """:func:`_cover_force_x` at state ``s``."""
-    return _cover_force_x(s[S_YU], s[S_XB], s[S_VB], t, c, contact, veh, mmr, engaged)
+    return _cover_force_x(s[S_YU], s[S_XB], s[S_VB], t, c, contact, veh, patch, mmr, engaged)
 
 
 @njit(cache=True, inline="always")
@@ -316,7 +353,7 @@ def _profile_rate(t, c):
 
 
 @njit(cache=True, inline="always")
-def _events_x(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh):
+def _events_x(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh, patch):
     """Event functions (a tuple of N_EVENTS); an event fires when one goes from > 0 to <= 0 within a step."""
     g0 = 1.0
     g1 = 1.0
@@ -338,11 +375,11 @@ def _events_x(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh):
             need = _flush_force_x(xb, vb, c, mmr, engaged)
             g1 = need                          # the springs alone would lift the cover: road
             g5 = c[P_KU] * (d0 - yu) - need    # the tire cannot hold it flush: cover
-        elif contact == PATCH:
+        elif patch is not None and contact == PATCH:
             pass                               # the patch force is continuous: no contact events
         else:
             g0 = -(d0 + max(z_c, 0.0) - yu)    # tire lands
-    f_tc = _cover_force_x(yu, xb, vb, t, c, contact, veh, mmr, engaged)
+    f_tc = _cover_force_x(yu, xb, vb, t, c, contact, veh, patch, mmr, engaged)
     if cover == FREE:
         g2 = xb                                # reaches the upper stop
         g3 = c[P_X] - xb                       # reaches the lower stop
@@ -362,25 +399,25 @@ def _events_x(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh):
 
 
 @njit(cache=True, inline="always")
-def _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, g):
+def _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, g):
     """Event functions at state ``s`` into ``g``."""
-    r = _events_x(s[S_YU], s[S_XB], s[S_VB], s[S_W], t, c, mmr, contact, cover, engaged, sgn, veh)
+    r = _events_x(s[S_YU], s[S_XB], s[S_VB], s[S_W], t, c, mmr, contact, cover, engaged, sgn, veh, patch)
     for k in range(N_EVENTS):
         g[k] = r[k]
 
 
 @njit(cache=True, inline="always")
-def _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, out):
+def _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, out):
     """One classical RK4 step of size h from (s, t) with first stage f0 given; result in out."""
     hh = 0.5 * h
     x0, x1, x2, x3, x4, x5, x6 = s[S_YS], s[S_VS], s[S_YU], s[S_VU], s[S_XB], s[S_VB], s[S_W]
     k1 = (f0[0], f0[1], f0[2], f0[3], f0[4], f0[5], f0[6], f0[7], f0[8], f0[9])
     k2 = _rates(x0 + hh * k1[0], x1 + hh * k1[1], x2 + hh * k1[2], x3 + hh * k1[3], x4 + hh * k1[4],
-                x5 + hh * k1[5], x6 + hh * k1[6], t + hh, c, mmr, contact, cover, engaged, sgn, veh)
+                x5 + hh * k1[5], x6 + hh * k1[6], t + hh, c, mmr, contact, cover, engaged, sgn, veh, patch)
     k3 = _rates(x0 + hh * k2[0], x1 + hh * k2[1], x2 + hh * k2[2], x3 + hh * k2[3], x4 + hh * k2[4],
-                x5 + hh * k2[5], x6 + hh * k2[6], t + hh, c, mmr, contact, cover, engaged, sgn, veh)
+                x5 + hh * k2[5], x6 + hh * k2[6], t + hh, c, mmr, contact, cover, engaged, sgn, veh, patch)
     k4 = _rates(x0 + h * k3[0], x1 + h * k3[1], x2 + h * k3[2], x3 + h * k3[3], x4 + h * k3[4],
-                x5 + h * k3[5], x6 + h * k3[6], t + h, c, mmr, contact, cover, engaged, sgn, veh)
+                x5 + h * k3[5], x6 + h * k3[6], t + h, c, mmr, contact, cover, engaged, sgn, veh, patch)
     h6 = h / 6.0
     for i in range(N_STATE):
         out[i] = s[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
@@ -399,12 +436,12 @@ def _hermite(s0, f0, s1, f1, h, theta, i):
 
 
 @njit(cache=True, inline="always")
-def _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, tmp, g):
+def _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, tmp, g):
     """Event function k on the step's cubic Hermite interpolant at fraction x (``g`` gets all of them)."""
     # the event functions read only these components
     r = _events_x(_hermite(s0, f0, s1, f1, h, x, S_YU), _hermite(s0, f0, s1, f1, h, x, S_XB),
                   _hermite(s0, f0, s1, f1, h, x, S_VB), _hermite(s0, f0, s1, f1, h, x, S_W), t + x * h, c, mmr,
-                  contact, cover, engaged, sgn, veh)
+                  contact, cover, engaged, sgn, veh, patch)
     for j in range(N_EVENTS):
         g[j] = r[j]
     return r[k]
@@ -441,7 +478,7 @@ def _cubic_dip(g0, hd0, g1, hd1):
 
 
 @njit(cache=True)
-def _event_root(k, g_start, g_end, b_end, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, tmp,
+def _event_root(k, g_start, g_end, b_end, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, tmp,
                 g):
     """Fraction of the step at which event k fires (its function falls to <= 0).
 
@@ -460,7 +497,7 @@ def _event_root(k, g_start, g_end, b_end, s0, f0, s1, f1, t, h, c, mmr, contact,
         found = False
         for j in range(1, 8):
             x = b_end * j / 8.0
-            gx = _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, tmp, g)
+            gx = _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, tmp, g)
             if not found:
                 if gx > 0.0:
                     found = True
@@ -476,10 +513,10 @@ def _event_root(k, g_start, g_end, b_end, s0, f0, s1, f1, t, h, c, mmr, contact,
         if not found:
             # a short excursion right after the switch: halve towards the start until positive
             x_hi = b_end / 8.0
-            g_hi = _event_at(k, x_hi, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, tmp, g)
+            g_hi = _event_at(k, x_hi, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, tmp, g)
             for _ in range(30):
                 x = 0.5 * x_hi
-                gx = _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, tmp, g)
+                gx = _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, tmp, g)
                 if gx > 0.0:
                     found = True
                     a, ga, b, gb = x, gx, x_hi, g_hi
@@ -495,7 +532,7 @@ def _event_root(k, g_start, g_end, b_end, s0, f0, s1, f1, t, h, c, mmr, contact,
         x = b - gb * (b - a) / (gb - ga) if gb != ga else 0.5 * (a + b)
         if not (a < x < b):
             x = 0.5 * (a + b)
-        gx = _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, tmp, g)
+        gx = _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, tmp, g)
         if gx > 0.0:
             a = x
             ga = gx
@@ -618,81 +655,113 @@ _GL_X = (0.0694318442029737, 0.3300094782075719, 0.6699905217924281, 0.930568155
 _GL_W = (0.1739274225687269, 0.3260725774312731, 0.3260725774312731, 0.1739274225687269)
 
 
-@njit(cache=True, inline="always")
-def _gen_speed_at(s0, f0, s1, f1, h, theta, mmr):
-    """Generator speed [m/s] on the step's cubic Hermite interpolant at fraction theta."""
-    return _hermite(s0, f0, s1, f1, h, theta, S_W) if mmr else abs(_hermite(s0, f0, s1, f1, h, theta, S_VB))
+# Gauss-Legendre nodes and weights on [0, 1], 4 points (exact for polynomials of degree 7)
+_GL_X = (0.0694318442029737, 0.3300094782075719, 0.6699905217924281, 0.9305681557970263)
+_GL_W = (0.1739274225687269, 0.3260725774312731, 0.3260725774312731, 0.1739274225687269)
 
 
 @njit(cache=True, inline="always")
-def _converter_step_energy(s0, f0, s1, f1, h, mmr, c):
-    """Converter energy [J] over one accepted step.
+def _converter_law(c):
+    """The converter law of :func:`_converter_pieces_law` as a tuple: kinks ``(K1, K2, K3)``, the
+    pieces' quadratic shares ``Q0-Q3``, linear ``B0-B3`` and constant ``C0-C3`` coefficients, and
+    ``C_e R_e / (R_i + R_e)``. A tuple goes to a called function by value: no array escapes the
+    hot loop through the call."""
+    return (c[P_K1], c[P_K2], c[P_K3], c[P_Q0], c[P_Q1], c[P_Q2], c[P_Q3], c[P_B0], c[P_B1], c[P_B2], c[P_B3],
+            c[P_C0], c[P_C1], c[P_C2], c[P_C3], c[P_CE] * c[P_LOAD])
 
-    The converter's power is a kinked (current and power limits) and, at the voltage limit,
-    discontinuous function of the generator speed. On a step within one piece of that law the
-    energy is exact from the states: the load's share of the step's electrical energy (below
-    every limit), ``P_max h`` (power held) or 0 (cut off); a step whose end speeds straddle a
-    kink is split where the interpolated speed crosses it (bisection on the cubic Hermite) and
-    each piece integrated by 4-point Gauss-Legendre, as is a step with the current held.
-    """
-    g0 = s0[S_W] if mmr else abs(s0[S_VB])
-    g1 = s1[S_W] if mmr else abs(s1[S_VB])
-    lo = min(g0, g1)
-    hi = max(g0, g1)
-    kinks = (c[P_WV], c[P_WI], c[P_WP1], c[P_WP2])
-    if not (lo < kinks[0] < hi or lo < kinks[1] < hi or lo < kinks[2] < hi or lo < kinks[3] < hi):
-        # one piece of the power law on the whole step
-        gm = 0.5 * (lo + hi)
-        if gm > c[P_WV]:
-            return 0.0
-        k = c[P_SHCE]
-        quad = k * gm * gm
-        lin = k * gm * c[P_WI]
-        if quad <= lin and quad <= c[P_PMAX]:
-            return c[P_LOAD] * (s1[S_EE] - s0[S_EE])     # P = share C_e g^2: the load's share
-        if lin > c[P_PMAX]:
-            return c[P_PMAX] * h
-    return _converter_pieces(s0, f0, s1, f1, h, mmr, c, g0, lo, hi, kinks)
+
+@njit(cache=True, inline="always")
+def _law_piece(g, law):
+    """Index (0-3) of the piece of the converter law holding generator speed ``g`` [m/s]."""
+    return (1 if g > law[0] else 0) + (1 if g > law[1] else 0) + (1 if g > law[2] else 0)
+
+
+@njit(cache=True, inline="always")
+def _law_power(g, law):
+    """Power [W] the converter takes at generator speed ``g`` [m/s] (the law's pieces)."""
+    j = _law_piece(g, law)
+    return (law[15] if law[3 + j] != 0.0 else 0.0) * g * g + law[7 + j] * g + law[11 + j]
+
+
+@njit(cache=True, inline="always")
+def _cubic_at(x0, x1, hd0, hd1, theta):
+    """The cubic Hermite through ``x0``, ``x1`` with end slopes ``hd0``, ``hd1`` (per step) at ``theta``."""
+    t2 = theta * theta
+    t3 = t2 * theta
+    return (2.0 * t3 - 3.0 * t2 + 1.0) * x0 + (t3 - 2.0 * t2 + theta) * hd0 + (-2.0 * t3 + 3.0 * t2) * x1 \
+        + (t3 - t2) * hd1
 
 
 @njit(cache=True)
-def _converter_pieces(s0, f0, s1, f1, h, mmr, c, g0, lo, hi, kinks):
-    """:func:`_converter_step_energy` of a step across kinks: split at them, Gauss on each piece."""
-    cuts = np.empty(6)
-    n = 1
-    cuts[0] = 0.0
-    for wk in kinks:
-        if lo < wk < hi:
-            a = 0.0
-            b = 1.0
-            ga = g0 - wk
-            for _ in range(40):
-                m = 0.5 * (a + b)
-                gm = _gen_speed_at(s0, f0, s1, f1, h, m, mmr) - wk
-                if (gm > 0.0) == (ga > 0.0):
-                    a = m
-                    ga = gm
-                else:
-                    b = m
-            cuts[n] = 0.5 * (a + b)
-            n += 1
-    cuts[n] = 1.0
-    n += 1
-    for i in range(1, n):   # insertion sort of at most six values
-        v = cuts[i]
-        j = i - 1
-        while j >= 0 and cuts[j] > v:
-            cuts[j + 1] = cuts[j]
-            j -= 1
-        cuts[j + 1] = v
-    e = 0.0
-    for j in range(n - 1):
-        x0 = cuts[j]
-        dx = cuts[j + 1] - x0
-        if dx <= 0.0:
+def _converter_excess(x0, x1, hd0, hd1, h, dee, mmr, law):
+    """Converter energy [J] of one accepted step that reaches above the law's first kink, less the
+    load's share of its electrical energy ``dee`` (that share is booked for every step at once).
+
+    The generator speed on the step is the cubic Hermite of ``x`` (MMR: ``w``; rigid: ``|v_b|``)
+    through ``x0``, ``x1`` with end slopes ``hd0``, ``hd1`` (per step of ``h`` s). On one piece of
+    the law the energy is exact from the states: the quadratic piece is the load's share of the
+    step's electrical energy (the RK4 state), the linear piece ``B`` times the integral of the
+    speed on the interpolant (closed form), the constant piece ``C h``. A step across kinks is
+    split where the interpolated speed crosses each (bisection) and each part integrated by
+    4-point Gauss-Legendre (the voltage cut-off makes the integrand jump).
+    """
+    g0 = x0 if mmr else abs(x0)
+    g1 = x1 if mmr else abs(x1)
+    j = _law_piece(g0, law)
+    if j == _law_piece(g1, law):
+        e = law[3 + j] * dee + law[11 + j] * h
+        b = law[7 + j]
+        if b != 0.0:
+            sg = 1.0 if (mmr or x0 + x1 >= 0.0) else -1.0
+            e += b * sg * h * (0.5 * (x0 + x1) + (hd0 - hd1) / 12.0)
+    else:
+        e = _converter_across(x0, x1, hd0, hd1, h, mmr, law)
+    return e - law[3] * dee
+
+
+@njit(cache=True)
+def _converter_across(x0, x1, hd0, hd1, h, mmr, law):
+    """Converter energy [J] of a step whose interpolated speed crosses kinks (:func:`_converter_excess`)."""
+    g0 = x0 if mmr else abs(x0)
+    g1 = x1 if mmr else abs(x1)
+    lo = min(g0, g1)
+    hi = max(g0, g1)
+    cut0 = 2.0     # up to three crossings, kept sorted
+    cut1 = 2.0
+    cut2 = 2.0
+    for m in range(3):
+        wk = law[m]
+        if not (lo < wk < hi):
             continue
-        for q in range(4):
-            e += _GL_W[q] * dx * _converter_power(_gen_speed_at(s0, f0, s1, f1, h, x0 + _GL_X[q] * dx, mmr), c)
+        a = 0.0
+        b = 1.0
+        ga = g0 - wk
+        for _ in range(40):
+            mid = 0.5 * (a + b)
+            xm = _cubic_at(x0, x1, hd0, hd1, mid)
+            gm = (xm if mmr else abs(xm)) - wk
+            if (gm > 0.0) == (ga > 0.0):
+                a = mid
+                ga = gm
+            else:
+                b = mid
+        x = 0.5 * (a + b)
+        if x < cut0:
+            cut0, cut1, cut2 = x, cut0, cut1
+        elif x < cut1:
+            cut1, cut2 = x, cut1
+        else:
+            cut2 = x
+    e = 0.0
+    start = 0.0
+    for m in range(4):
+        end = min(cut0 if m == 0 else (cut1 if m == 1 else (cut2 if m == 2 else 1.0)), 1.0)
+        dx = end - start
+        if dx > 0.0:
+            for q in range(4):
+                xq = _cubic_at(x0, x1, hd0, hd1, start + _GL_X[q] * dx)
+                e += _GL_W[q] * dx * _law_power(xq if mmr else abs(xq), law)
+            start = end
     return e * h
 
 
@@ -726,36 +795,19 @@ def _corner_times(l1, l2, a, V, bp):
 def _converter_energy_coasting(w1, w2, tau, c):
     """Energy [J] the converter takes while the generator coasts from ``w1`` down to ``w2`` with
     time constant ``tau`` [s]: ``tau * integral_{w2}^{w1} P(w) / w dw`` (w = w1 exp(-t / tau)),
-    in closed form on each piece of :func:`_converter_power` between its kinks."""
-    k = c[P_SHCE]
-    wi = c[P_WI]
-    pmax = c[P_PMAX]
-    knots = np.empty(6)
-    knots[0] = w2
-    knots[1] = min(max(wi, w2), w1)
-    knots[2] = min(max(c[P_WV], w2), w1)
-    knots[3] = min(max(math.sqrt(pmax / k) if k > 0.0 else np.inf, w2), w1)
-    w_both = pmax / (k * wi) if (k * wi > 0.0 and wi < np.inf) else np.inf   # current-held power reaches pmax
-    knots[4] = min(max(w_both, w2), w1)
-    knots[5] = w1
-    knots.sort()
+    in closed form on each piece of the converter law (:func:`_converter_pieces_law`)."""
     e = 0.0
-    for j in range(5):
-        lo = knots[j]
-        hi = knots[j + 1]
-        if hi <= lo:
-            continue
-        mid = 0.5 * (lo + hi)
-        if mid > c[P_WV]:
-            continue
-        quad = k * mid * mid
-        lin = k * mid * wi
-        if quad <= lin and quad <= pmax:
-            e += 0.5 * k * (hi * hi - lo * lo)          # P = k w^2
-        elif lin <= pmax:
-            e += k * wi * (hi - lo)                     # P = k wi w (current held)
-        else:
-            e += pmax * math.log(hi / lo)               # P = pmax
+    lo = w2
+    for j in range(4):
+        top = c[P_K1 + j] if j < 3 else np.inf
+        hi = min(top, w1)
+        if hi > lo:
+            e += c[P_Q0 + j] * c[P_CE] * 0.5 * (hi * hi - lo * lo) + c[P_B0 + j] * (hi - lo)
+            if c[P_C0 + j] != 0.0:
+                e += c[P_C0 + j] * math.log(hi / lo)
+        lo = max(lo, hi)
+        if lo >= w1:
+            break
     return tau * e
 
 
@@ -790,11 +842,13 @@ def _omega_cover(dp):
 
 
 @njit(cache=True)
-def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, trace, n_trace, w, c):
+def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, trace, n_trace, w, c, patch):
     """Simulate one axle from its arrival to the next arrival; updates ``carry`` and ``out``.
 
     ``w`` is scratch space (12 x N_STATE floats), ``c`` space for the constants (N_CONST).
-    Returns the new number of trace rows.
+    ``patch`` is a compile-time switch (see :func:`simulate_streams`): None compiles the point
+    follower alone (``A_PATCH`` is ignored), True adds the enveloping tire. Returns the new
+    number of trace rows.
     """
     _constants(dp, ap, V, c)
     s = w[0]
@@ -825,9 +879,14 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
     engaged = carry[C_CLUTCH] > 0.5
     sgn = carry[C_SIGN]
     u_start = _stored(s, dp, mmr)
-    e_conv = 0.0    # energy the converter takes within its ratings [J]
+    # energy the converter takes within its ratings [J]: below the law's first kink the load's
+    # share of the electrical energy (booked at the end), plus each step's excess above it
+    e_conv = 0.0
+    rated = c[P_RATED] > 0.5
+    k1 = c[P_K1]
+    law = _converter_law(c)
     veh = True
-    a = c[P_A]
+    a = c[P_A] if patch is not None else 0.0
     if a > 0.0:
         contact = PATCH
     else:
@@ -841,11 +900,12 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
     t_lim = t_next - t_arr
     t_guard = L / V + MAX_ACTIVE_S
     # the tire reaches the cover when its contact's leading end does: t0 = -a / V (0 for a point)
-    t0 = -a / V
+    t0 = -a / V if a > 0.0 else 0.0
+    # the profile's corners passed by the contact's ends (the point itself): steps end on them;
+    # the next one is held in a scalar and advanced as time passes it (not a loop over all)
     n_bp = _corner_times(l1, l2, a, V, bp)
-    # as a tuple (registers, not the scratch array the states live in), padded with infinity
-    bps = (bp[0], bp[1], bp[2], bp[3] if n_bp > 3 else np.inf, bp[4] if n_bp > 4 else np.inf,
-           bp[5] if n_bp > 5 else np.inf, bp[6] if n_bp > 6 else np.inf, bp[7] if n_bp > 7 else np.inf)
+    i_bp = 0
+    t_corner = bp[0]
     t = t0
     # mode consistency at the start (a held cover may be released by the new tire at once)
     need_check = True
@@ -868,7 +928,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
                     contact = COVER
                 elif need < 0.0:
                     contact = ROAD
-            f_tc = _cover_force(s, t, c, contact, veh, mmr, engaged)
+            f_tc = _cover_force(s, t, c, contact, veh, patch, mmr, engaged)
             if cover == HELD_TOP and f_tc - dp[D_FP] > 0.0:
                 cover = FREE
             elif cover == HELD_BOTTOM and f_tc - dp[D_FP] - dp[D_KB] * big_x < 0.0:
@@ -886,8 +946,8 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
                     impact += _engage(s, mb, me)
                     engaged = True
                     sgn = 1.0 if vb >= 0.0 else -1.0
-            _deriv(s, t, c, mmr, contact, cover, engaged, sgn, veh, f0)
-            _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, g0)
+            _deriv(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0)
+            _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, g0)
         if veh:
             acc = abs(f0[S_VS])
             if acc > peak_acc:
@@ -902,7 +962,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             trace[nt, T_W] = s[S_W] if mmr else abs(s[S_VB])
             trace[nt, T_YS] = s[S_YS]
             trace[nt, T_YU] = s[S_YU]
-            if veh and contact == PATCH:   # the height a point follower would need for the same tire force
+            if patch is not None and veh and contact == PATCH:   # the height a point follower would need for the same tire force
                 trace[nt, T_SURFACE] = _patch_forces(t, s[S_XB], s[S_YU], c)[0] / c[P_KU] - c[P_D0] + s[S_YU]
             elif veh:
                 z_c = _profile(t, c) - s[S_XB]
@@ -910,7 +970,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             else:
                 trace[nt, T_SURFACE] = 0.0
             trace[nt, T_POWER] = p_now
-            trace[nt, T_TIRE_FORCE] = max(_cover_force(s, t, c, contact, veh, mmr, engaged), 0.0)
+            trace[nt, T_TIRE_FORCE] = max(_cover_force(s, t, c, contact, veh, patch, mmr, engaged), 0.0)
             trace[nt, T_CONTACT] = contact if veh else -1
             trace[nt, T_COVER] = cover
             trace[nt, T_CLUTCH] = 1.0 if (engaged or not mmr) else 0.0
@@ -923,25 +983,26 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
         t_stop = t_lim
         corner = False
         if veh:
-            for b in bps:    # end steps on the profile's corners: the input is smooth inside a step
-                if b > t + 1e-15:
-                    if b < t_stop:
-                        t_stop = b
-                        corner = True
-                    break
+            # end steps on the profile's corners: the input is smooth inside a step
+            while t_corner <= t + 1e-15:
+                i_bp += 1
+                t_corner = bp[i_bp] if i_bp < n_bp else np.inf
+            if t_corner < t_stop:
+                t_stop = t_corner
+                corner = True
         if t + h >= t_stop:
             h = t_stop - t
         else:
             corner = False
-        _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, s1)
-        _deriv(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, f1)
-        _events(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, g1)
+        _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, s1)
+        _deriv(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, f1)
+        _events(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, g1)
         first = -1
         theta_min = 2.0
         for k in range(N_EVENTS):
             if g1[k] <= 0.0:
                 th = _event_root(k, g0[k], g1[k], 1.0, s, f0, s1, f1, t, h, c, mmr, contact, cover, engaged,
-                                 sgn, veh, tmp, gs)
+                                 sgn, veh, patch, tmp, gs)
                 if th < theta_min:
                     theta_min = th
                     first = k
@@ -950,9 +1011,9 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             # contact or stop): look at the minimum of its cubic along the step; the end slopes
             # are differences over the step (exact for the affine event functions)
             ga = _events_x(s[S_YU] + h * f0[S_YU], s[S_XB] + h * f0[S_XB], s[S_VB] + h * f0[S_VB],
-                           s[S_W] + h * f0[S_W], t + h, c, mmr, contact, cover, engaged, sgn, veh)
+                           s[S_W] + h * f0[S_W], t + h, c, mmr, contact, cover, engaged, sgn, veh, patch)
             gb = _events_x(s1[S_YU] - h * f1[S_YU], s1[S_XB] - h * f1[S_XB], s1[S_VB] - h * f1[S_VB],
-                           s1[S_W] - h * f1[S_W], t, c, mmr, contact, cover, engaged, sgn, veh)
+                           s1[S_W] - h * f1[S_W], t, c, mmr, contact, cover, engaged, sgn, veh, patch)
             for k in range(N_EVENTS):
                 if g0[k] <= 0.0:
                     continue
@@ -965,15 +1026,18 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
                 th_dip = _cubic_dip(g0[k], hd0, g1[k], hd1)
                 if th_dip > 0.0:
                     g_dip = _event_at(k, th_dip, s, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn,
-                                      veh, tmp, gs)
+                                      veh, patch, tmp, gs)
                     if g_dip <= 0.0:
                         th = _event_root(k, g0[k], g_dip, th_dip, s, f0, s1, f1, t, h, c, mmr, contact, cover,
-                                         engaged, sgn, veh, tmp, gs)
+                                         engaged, sgn, veh, patch, tmp, gs)
                         if th < theta_min:
                             theta_min = th
                             first = k
         if first < 0:
-            e_conv += _converter_step_energy(s, f0, s1, f1, h, mmr, c)
+            if rated:
+                gi = S_W if mmr else S_VB
+                if max(abs(s[gi]), abs(s1[gi])) > k1:
+                    e_conv += _converter_excess(s[gi], s1[gi], h * f0[gi], h * f1[gi], h, s1[S_EE] - s[S_EE], mmr, law)
             p_in = _peak_inside(s, f0, s1, f1, h, mmr, ce)
             if p_in > peak_p:
                 peak_p = p_in
@@ -992,18 +1056,18 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
         # redo the step exactly up to the event, then switch the mode
         he = theta_min * h
         for _ in range(4):
-            _rk4(s, f0, t, he, c, mmr, contact, cover, engaged, sgn, veh, s1)
-            _deriv(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, f1)
+            _rk4(s, f0, t, he, c, mmr, contact, cover, engaged, sgn, veh, patch, s1)
+            _deriv(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, patch, f1)
             # the interpolant may order two nearly simultaneous events wrongly (a cover grazing
             # its stop as the tire lifts off): if another event has fired by the end of the redo,
             # it came first, so redo again to it
-            _events(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, g1)
+            _events(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, patch, g1)
             again = -1
             th_again = 2.0
             for k in range(N_EVENTS):
                 if k != first and g0[k] > 0.0 and g1[k] <= 0.0:
                     th = _event_root(k, g0[k], g1[k], 1.0, s, f0, s1, f1, t, he, c, mmr, contact, cover, engaged,
-                                     sgn, veh, tmp, gs)
+                                     sgn, veh, patch, tmp, gs)
                     if th < th_again:
                         th_again = th
                         again = k
@@ -1012,7 +1076,10 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             first = again
             he *= th_again
         # the power just before the switch (an impact stops a rigid generator dead)
-        e_conv += _converter_step_energy(s, f0, s1, f1, he, mmr, c)
+        if rated:
+            gi = S_W if mmr else S_VB
+            if max(abs(s[gi]), abs(s1[gi])) > k1:
+                e_conv += _converter_excess(s[gi], s1[gi], he * f0[gi], he * f1[gi], he, s1[S_EE] - s[S_EE], mmr, law)
         p_in = max(_peak_inside(s, f0, s1, f1, he, mmr, ce),
                    ce * (s1[S_W] * s1[S_W] if mmr else s1[S_VB] * s1[S_VB]))
         if p_in > peak_p:
@@ -1082,13 +1149,19 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
         e_elec += de * ce / cb
         e_mech += de * (cb - ce) / cb
         s[S_W] = w1 * math.sqrt(decay)
-        e_conv += _converter_energy_coasting(w1, s[S_W], me / cb, c)
+        if rated:
+            e_conv += _converter_energy_coasting(w1, s[S_W], me / cb, c)
     g_peak = math.sqrt(peak_p / ce) if ce > 0.0 else 0.0
     w_power = math.sqrt(dp[D_P_MAX] / c[P_SHCE]) if c[P_SHCE] > 0.0 else np.inf
     over = g_peak > min(dp[D_W_SPEED], dp[D_W_VOLTAGE], dp[D_W_CURRENT], w_power)
     out[O_ENERGY] = e_elec
-    out[O_ENERGY_LOAD] = e_conv
-    out[O_CLIPPED] = max(e_elec * dp[D_LOAD] - e_conv, 0.0)
+    if rated:
+        e_conv += dp[D_LOAD] * s[S_EE]
+        out[O_ENERGY_LOAD] = e_conv
+        out[O_CLIPPED] = max(e_elec * dp[D_LOAD] - e_conv, 0.0)
+    else:
+        out[O_ENERGY_LOAD] = e_elec * dp[D_LOAD]
+        out[O_CLIPPED] = 0.0
     out[O_OVER_RATING] = 1.0 if over else 0.0
     out[O_PEAK_POWER] = peak_p
     out[O_TIRE_WORK] = s[S_WT]
@@ -1119,18 +1192,40 @@ def _check_shapes(design_params, axle_params):
 
 
 @njit(cache=True, inline="always")
-def _next_start(arrival_s, speed_mps, axle_params, i, end):
+def _next_start(arrival_s, speed_mps, axle_params, i, end, patch):
     """When axle i's interval ends [s]: the next axle's tire reaches the cover (its contact's
     leading end, half its contact length before the wheel centre), not before axle i's own start."""
     if i + 1 >= end:
         return np.inf
+    if patch is None:
+        return arrival_s[i + 1]
     start_next = arrival_s[i + 1] - 0.5 * axle_params[i + 1, A_PATCH] / speed_mps[i + 1]
     start_this = arrival_s[i] - 0.5 * axle_params[i, A_PATCH] / speed_mps[i]
     return max(start_next, start_this)
 
 
-@njit(cache=True, parallel=True)
+def _patch_switch(axle_params):
+    """The kernel's compile-time tire switch for these axles: True (enveloping tire compiled in)
+    when any axle has a contact length, else None (the point follower alone)."""
+    ap = np.asarray(axle_params)
+    if ap.ndim >= 1 and ap.shape[-1] == N_AXLE and ap.size and bool(np.any(ap[..., A_PATCH] > 0.0)):
+        return True
+    return None
+
+
 def simulate_streams(offsets, design_params, mmr, arrival_s, speed_mps, axle_params, step_per_omega):
+    """Simulate every bump's stream of axle arrivals (:func:`_simulate_streams`).
+
+    The kernel is compiled in two specialisations, chosen here from the axles: the point
+    follower alone (every contact length 0: no enveloping-tire code in the hot loop) or with
+    the enveloping tire (docs/physics.md, Kernel specialisations).
+    """
+    return _simulate_streams(offsets, design_params, mmr, arrival_s, speed_mps, axle_params, step_per_omega,
+                             _patch_switch(axle_params))
+
+
+@njit(cache=True, parallel=True)
+def _simulate_streams(offsets, design_params, mmr, arrival_s, speed_mps, axle_params, step_per_omega, patch):
     """Simulate every bump's stream of axle arrivals.
 
     Parameters
@@ -1150,6 +1245,9 @@ def simulate_streams(offsets, design_params, mmr, arrival_s, speed_mps, axle_par
         stiffness [N/m] and contact length [m] (0: point follower) of the axle (``A_*`` indices).
     step_per_omega : float
         RK4 step times the stiffest natural frequency (0.1-0.3 is accurate).
+    patch : None or True
+        Compile-time switch (its numba type selects the specialisation): None for the point
+        follower alone (contact lengths ignored), True to compile the enveloping tire in.
 
     Returns
     -------
@@ -1168,9 +1266,9 @@ def simulate_streams(offsets, design_params, mmr, arrival_s, speed_mps, axle_par
         consts = np.zeros(N_CONST)
         dp = design_params[b]
         for i in range(offsets[b], offsets[b + 1]):
-            t_next = _next_start(arrival_s, speed_mps, axle_params, i, offsets[b + 1])
+            t_next = _next_start(arrival_s, speed_mps, axle_params, i, offsets[b + 1], patch)
             _simulate_axle(dp, mmr[b], arrival_s[i], speed_mps[i], axle_params[i], t_next, carry,
-                           out[i], step_per_omega, no_trace, 0, scratch, consts)
+                           out[i], step_per_omega, no_trace, 0, scratch, consts, patch)
     return out
 
 
@@ -1187,12 +1285,18 @@ def unsort_columns(out_sorted, order):
     return columns
 
 
-@njit(cache=True)
 def trace_stream(design_params, mmr, arrival_s, speed_mps, axle_params, step_per_omega, capacity):
     """One bump's stream with a time trace of every accepted step (for plots and checks).
 
     Returns ``(out, trace)`` with ``trace`` float64[n_rows, N_TRACE] (``T_*`` columns).
     """
+    return _trace_stream(design_params, mmr, arrival_s, speed_mps, axle_params, step_per_omega, capacity,
+                         _patch_switch(axle_params))
+
+
+@njit(cache=True)
+def _trace_stream(design_params, mmr, arrival_s, speed_mps, axle_params, step_per_omega, capacity, patch):
+    """:func:`trace_stream` with the compile-time tire switch ``patch`` (:func:`_simulate_streams`)."""
     _check_shapes(design_params, axle_params)
     n = arrival_s.shape[0]
     out = np.zeros((n, N_OUT))
@@ -1204,19 +1308,25 @@ def trace_stream(design_params, mmr, arrival_s, speed_mps, axle_params, step_per
     carry[C_SIGN] = 1.0
     nt = 0
     for i in range(n):
-        t_next = _next_start(arrival_s, speed_mps, axle_params, i, n)
+        t_next = _next_start(arrival_s, speed_mps, axle_params, i, n, patch)
         nt = _simulate_axle(design_params, mmr, arrival_s[i], speed_mps[i], axle_params[i], t_next,
-                            carry, out[i], step_per_omega, trace, nt, scratch, consts)
+                            carry, out[i], step_per_omega, trace, nt, scratch, consts, patch)
     return out, trace[:nt]
 
 
-@njit(cache=True, parallel=True)
 def fresh_crossings(design_params, mmr, speed_mps, axle_params, start_gen_speed_mps, step_per_omega):
     """Independent crossings of a cover at rest on its upper stop, the MMR generator coasting at
     ``start_gen_speed_mps`` [m/s] when the tire arrives; nothing follows (t_next = infinity).
 
     Used to build the crossing tables (``sbeh_yield.tables``). Returns float64[n, N_OUT].
     """
+    return _fresh_crossings(design_params, mmr, speed_mps, axle_params, start_gen_speed_mps, step_per_omega,
+                            _patch_switch(axle_params))
+
+
+@njit(cache=True, parallel=True)
+def _fresh_crossings(design_params, mmr, speed_mps, axle_params, start_gen_speed_mps, step_per_omega, patch):
+    """:func:`fresh_crossings` with the compile-time tire switch ``patch`` (:func:`_simulate_streams`)."""
     _check_shapes(design_params, axle_params)
     n = speed_mps.shape[0]
     out = np.zeros((n, N_OUT))
@@ -1229,5 +1339,5 @@ def fresh_crossings(design_params, mmr, speed_mps, axle_params, start_gen_speed_
         carry[C_W] = start_gen_speed_mps[i] if mmr else 0.0
         no_trace = np.zeros((0, N_TRACE))
         _simulate_axle(design_params, mmr, 0.0, speed_mps[i], axle_params[i], np.inf, carry, out[i],
-                       step_per_omega, no_trace, 0, scratch, consts)
+                       step_per_omega, no_trace, 0, scratch, consts, patch)
     return out
