@@ -32,10 +32,12 @@ class UnitStore:
         self.root = Path(root)
 
     def clean(self) -> None:
-        """Remove the ``.part`` folders that runs no longer alive left behind."""
+        """Remove the ``.part`` folders that runs no longer alive left behind (unit folders and
+        the kept traffic tables, ``traffic/``)."""
         from sbeh_yield.output.reports import recover
 
         recover(self.root)
+        recover(self.root / "traffic")
 
     def folder(self, key: str) -> Path:
         return self.root / key
