@@ -72,6 +72,9 @@ def test_waiting_work_runs_while_sumo_steps_and_its_errors_are_ignored(road):
 
 
 def test_sumo_error_in_the_child_is_one_input_error(road, tmp_path):
+    # as after Dask has run in this process: its tblib pickles exceptions with their chain,
+    # which holds libsumo's unpicklable exception (this failed on CI in the suite's order)
+    pytest.importorskip("tblib.pickling_support").install()
     (road.dir / "late.rou.xml").write_text(
         '<routes><vehicle id="late" type="nosuch" depart="300"><route edges="ab bc"/>'
         '</vehicle></routes>')

@@ -360,6 +360,9 @@ def _session_child(conn, session: _Session) -> None:
     try:
         result = session.run(lambda t, _types: conn.send(("chunk", t)))
     except BaseException as err:
+        # the error alone: its chain holds libsumo's exception (SWIG pointers), which a pickler
+        # that keeps chains and tracebacks (tblib's, installed by Dask) cannot take
+        err.__context__ = err.__cause__ = err.__traceback__ = None
         try:
             conn.send(("error", err))
         except Exception:  # not picklable: its text
