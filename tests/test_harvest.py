@@ -103,3 +103,16 @@ def test_designs_by_name_per_bump():
     by_name = hv.harvest(ax, {"paper-prototype": DESIGN})
     direct = hv.harvest(ax.drop(columns="design"), DESIGN)
     np.testing.assert_array_equal(by_name["energy_j"], direct["energy_j"])
+
+
+def test_round_off_negative_energies_are_zero_and_real_negatives_are_kept():
+    import numpy as np
+
+    from sbeh_yield.harvest import axles as hv
+    from sbeh_yield.harvest import kernel
+
+    cols = np.zeros((kernel.N_OUT, 3))
+    i = kernel.OUTPUT_NAMES.index("energy_load_j")
+    cols[i] = [-2.84217094e-14, -1e-3, 5.0]  # campus trailers gave the first (issue 14 merge)
+    out = hv._without_roundoff(cols)
+    assert out[i].tolist() == [0.0, -1e-3, 5.0]
