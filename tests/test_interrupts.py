@@ -39,6 +39,18 @@ def _wait_for_units(out: Path, timeout_s: float = 120.0) -> None:
         time.sleep(0.2)
 
 
+def _terminate(proc: subprocess.Popen, timeout_s: float) -> None:
+    """SIGTERM a run: it must end with exit 130 and one line, no traceback (killed if it hangs)."""
+    proc.send_signal(signal.SIGTERM)
+    try:
+        _, err = proc.communicate(timeout=timeout_s)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+    assert proc.returncode == 130, err
+    assert err.strip().endswith("sbeh-yield: interrupted") and "Traceback" not in err
+
+
 def test_sigterm_ends_a_pooled_run_cleanly(tmp_path):
     before = _shm()
     out = tmp_path / "out"
@@ -46,14 +58,7 @@ def test_sigterm_ends_a_pooled_run_cleanly(tmp_path):
     proc = _start(out, "--seeds", "6", "--workers", "2", end_s="86400")
     _wait_for_units(out)
     assert proc.poll() is None
-    proc.send_signal(signal.SIGTERM)
-    try:
-        _, err = proc.communicate(timeout=120)
-    finally:
-        if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGKILL)
-    assert proc.returncode == 130, err
-    assert err.strip().endswith("sbeh-yield: interrupted") and "Traceback" not in err
+    _terminate(proc, timeout_s=120)
     time.sleep(0.5)
     assert _shm() - before == set()  # no semaphores or shared memory left behind
     leftovers = [p for p in out.rglob("*") if p.name.endswith(".part") or p.name.startswith(".staging-")]
@@ -104,15 +109,13 @@ def test_sigterm_during_a_forked_sumo_leaves_no_sumo_behind(tmp_path):
         time.sleep(0.1)
     assert kids and proc.poll() is None
     time.sleep(0.5)
-    proc.send_signal(signal.SIGTERM)
-    try:
-        _, err = proc.communicate(timeout=60)
-    finally:
-        if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGKILL)
-    assert proc.returncode == 130, err
-    assert err.strip().endswith("sbeh-yield: interrupted") and "Traceback" not in err
+    _terminate(proc, timeout_s=60)
     time.sleep(0.3)
-    assert not any(os.path.exists(f"/proc/{k}") and open(f"/proc/{k}/stat").read().split()[2] != "Z"
-                   for k in kids)
+    def running(pid: int) -> bool:  # alive and not a zombie
+        try:
+            return Path(f"/proc/{pid}/stat").read_text().split()[2] != "Z"
+        except OSError:
+            return False
+
+    assert not any(running(k) for k in kids)
     assert not (out / "axles.parquet").exists()
