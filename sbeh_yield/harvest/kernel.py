@@ -97,8 +97,8 @@ MAX_ACTIVE_S = 20.0  # guard: no crossing keeps the cover busy this long
 (P_KU, P_KS, P_CS, P_IMS, P_IMU, P_GU, P_D0, P_W0, P_FP, P_KB, P_IMB, P_IMBE, P_CB, P_CBME,
  P_CE, P_CM, P_HL1, P_H, P_L, P_X, P_V, P_MB, P_ME, P_A, P_KP, P_L1, P_SHCE, P_WV, P_WI, P_PMAX, P_WP1,
  P_WP2, P_LOAD, P_RATED, P_K1, P_K2, P_K3, P_Q0, P_Q1, P_Q2, P_Q3, P_B0, P_B1, P_B2, P_B3, P_C0, P_C1, P_C2,
- P_C3) = range(49)
-N_CONST = 49
+ P_C3, P_IHL1) = range(50)
+N_CONST = 50
 # The converter's power law within the ratings as pieces between its kinks ``P_K1 <= P_K2 <= P_K3``
 # (generator speeds [m/s], infinity-padded): on piece j, ``P = P_Qj C_e g^2 + P_Bj g + P_Cj``.
 N_BREAKS = 8  # profile corners seen by the tire: 3 (point follower) or up to 8 (both patch ends)
@@ -132,6 +132,7 @@ def _constants(dp, ap, V, c):
     c[P_V] = V
     c[P_MB] = dp[D_MB]
     c[P_ME] = dp[D_ME]
+    c[P_IHL1] = dp[D_L1] / dp[D_H]
     c[P_A] = 0.5 * ap[A_PATCH]
     c[P_KP] = ap[A_KU] / ap[A_PATCH] if ap[A_PATCH] > 0.0 else 0.0
     c[P_L1] = dp[D_L1]
@@ -218,7 +219,7 @@ def _patch_forces(t, xb, yu, c):
     level = xb + theta
     f_tc = 0.0
     if level < h:
-        u1 = level / slope
+        u1 = level * c[P_IHL1]
         p0 = max(lo, u1)
         p1 = min(hi, l1)
         if p1 > p0:   # rising ramp: compression delta + slope u - xb
@@ -234,7 +235,7 @@ def _patch_forces(t, xb, yu, c):
         f_tc *= c[P_KP]
     f_road = 0.0
     if delta > 0.0:
-        ua = xb / slope                        # the cover is above the road on (ua, L - ua)
+        ua = xb * c[P_IHL1]                    # the cover is above the road on (ua, L - ua)
         inside = max(0.0, min(hi, L - ua) - max(lo, ua))
         f_road = c[P_KP] * delta * (2.0 * a - inside)
     return f_road + f_tc, f_tc
@@ -295,16 +296,19 @@ def _rates(ys, vs, yu, vu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, v
             dvb = (f_net - c[P_CB] * vb) * c[P_IMBE]
             dw = sgn * dvb if mmr else 0.0
     g2 = w * w if mmr else vb * vb
-    return (dys, dvs, dyu, dvu, dxb, dvb, dw, c[P_CE] * g2, c[P_CM] * g2, f_tc * vb)
+    # the last entry is no rate: the cover force itself, for the event functions at this state
+    return (dys, dvs, dyu, dvu, dxb, dvb, dw, c[P_CE] * g2, c[P_CM] * g2, f_tc * vb, f_tc)
 
 
 @njit(cache=True, inline="always")
 def _deriv(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f):
-    """Right-hand side of the frozen-mode ODE at state ``s`` into ``f``."""
+    """Right-hand side of the frozen-mode ODE at state ``s`` into ``f``; returns the tire force on
+    the cover there (:func:`_cover_force`, computed on the way)."""
     r = _rates(s[S_YS], s[S_VS], s[S_YU], s[S_VU], s[S_XB], s[S_VB], s[S_W], t, c, mmr, contact, cover, engaged,
                sgn, veh, patch)
     for i in range(N_STATE):
         f[i] = r[i]
+    return r[N_STATE]
 
 
 @njit(cache=True, inline="always")
@@ -353,8 +357,13 @@ def _profile_rate(t, c):
 
 
 @njit(cache=True, inline="always")
-def _events_x(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh, patch):
-    """Event functions (a tuple of N_EVENTS); an event fires when one goes from > 0 to <= 0 within a step."""
+def _events_x(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f_known):
+    """Event functions (a tuple of N_EVENTS); an event fires when one goes from > 0 to <= 0 within a step.
+
+    ``f_known`` is the tire force on the cover at this state if the caller has it (the
+    right-hand side computes it), else NaN: it is then computed only where an event function
+    needs it (a held cover, an engaged clutch), which matters for the enveloping tire.
+    """
     g0 = 1.0
     g1 = 1.0
     g2 = 1.0
@@ -363,52 +372,59 @@ def _events_x(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh, patch
     g5 = 1.0
     d0 = c[P_D0]
     if veh:
-        z_c = _profile(t, c) - xb
-        if contact == COVER:
-            g0 = d0 + z_c - yu                 # tire lifts off the cover
-            g1 = z_c + EPS_X_M                 # cover surface sinks below the road (level: still on it)
-        elif contact == ROAD:
-            g0 = d0 - yu                       # tire lifts off the road
-            g1 = -z_c                          # cover surface rises above the road
-        elif contact == FLUSH:
-            g0 = d0 - yu                       # tire lifts off
-            need = _flush_force_x(xb, vb, c, mmr, engaged)
-            g1 = need                          # the springs alone would lift the cover: road
-            g5 = c[P_KU] * (d0 - yu) - need    # the tire cannot hold it flush: cover
-        elif patch is not None and contact == PATCH:
+        if patch is not None and contact == PATCH:
             pass                               # the patch force is continuous: no contact events
         else:
-            g0 = -(d0 + max(z_c, 0.0) - yu)    # tire lands
-    f_tc = _cover_force_x(yu, xb, vb, t, c, contact, veh, patch, mmr, engaged)
+            z_c = _profile(t, c) - xb
+            if contact == COVER:
+                g0 = d0 + z_c - yu                 # tire lifts off the cover
+                g1 = z_c + EPS_X_M                 # cover surface sinks below the road (level: still on it)
+            elif contact == ROAD:
+                g0 = d0 - yu                       # tire lifts off the road
+                g1 = -z_c                          # cover surface rises above the road
+            elif contact == FLUSH:
+                g0 = d0 - yu                       # tire lifts off
+                need = _flush_force_x(xb, vb, c, mmr, engaged)
+                g1 = need                          # the springs alone would lift the cover: road
+                g5 = c[P_KU] * (d0 - yu) - need    # the tire cannot hold it flush: cover
+            else:
+                g0 = -(d0 + max(z_c, 0.0) - yu)    # tire lands
     if cover == FREE:
         g2 = xb                                # reaches the upper stop
         g3 = c[P_X] - xb                       # reaches the lower stop
         if mmr:
             if engaged:
                 if not (veh and contact == FLUSH):   # flush, the clutch only drives: it never slips
+                    f_tc = f_known if f_known == f_known else _cover_force_x(yu, xb, vb, t, c, contact, veh, patch,
+                                                                              mmr, engaged)
                     f_net = f_tc - c[P_FP] - c[P_KB] * xb
                     # the locked side sgn: a cover reversing inside a step must not look driven
                     g4 = c[P_ME] * sgn * f_net + c[P_MB] * c[P_CB] * w   # clutch force x (Mb + Me)
             else:
                 g4 = w - abs(vb)               # cover catches up with the generator
-    elif cover == HELD_TOP:
-        g2 = c[P_FP] - f_tc                    # tire force overcomes the preload
     else:
-        g3 = f_tc - c[P_FP] - c[P_KB] * c[P_X]  # springs overcome the tire force
+        f_tc = f_known if f_known == f_known else _cover_force_x(yu, xb, vb, t, c, contact, veh, patch, mmr, engaged)
+        if cover == HELD_TOP:
+            g2 = c[P_FP] - f_tc                    # tire force overcomes the preload
+        else:
+            g3 = f_tc - c[P_FP] - c[P_KB] * c[P_X]  # springs overcome the tire force
     return (g0, g1, g2, g3, g4, g5)
 
 
 @njit(cache=True, inline="always")
-def _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, g):
-    """Event functions at state ``s`` into ``g``."""
-    r = _events_x(s[S_YU], s[S_XB], s[S_VB], s[S_W], t, c, mmr, contact, cover, engaged, sgn, veh, patch)
+def _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, g, f_known):
+    """Event functions at state ``s`` into ``g`` (``f_known``: see :func:`_events_x`)."""
+    r = _events_x(s[S_YU], s[S_XB], s[S_VB], s[S_W], t, c, mmr, contact, cover, engaged, sgn, veh, patch, f_known)
     for k in range(N_EVENTS):
         g[k] = r[k]
 
 
 @njit(cache=True, inline="always")
 def _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, out):
-    """One classical RK4 step of size h from (s, t) with first stage f0 given; result in out."""
+    """One classical RK4 step of size h from (s, t) with first stage f0 given; result in out.
+
+    Returns the mean of the tire forces on the cover at the two mid-step stages (a mid-step
+    value for :func:`_simulate_axle`'s grazing check of the enveloping tire)."""
     hh = 0.5 * h
     x0, x1, x2, x3, x4, x5, x6 = s[S_YS], s[S_VS], s[S_YU], s[S_VU], s[S_XB], s[S_VB], s[S_W]
     k1 = (f0[0], f0[1], f0[2], f0[3], f0[4], f0[5], f0[6], f0[7], f0[8], f0[9])
@@ -421,6 +437,7 @@ def _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, out):
     h6 = h / 6.0
     for i in range(N_STATE):
         out[i] = s[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
+    return 0.5 * (k2[N_STATE] + k3[N_STATE])
 
 
 @njit(cache=True, inline="always")
@@ -441,7 +458,7 @@ def _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, 
     # the event functions read only these components
     r = _events_x(_hermite(s0, f0, s1, f1, h, x, S_YU), _hermite(s0, f0, s1, f1, h, x, S_XB),
                   _hermite(s0, f0, s1, f1, h, x, S_VB), _hermite(s0, f0, s1, f1, h, x, S_W), t + x * h, c, mmr,
-                  contact, cover, engaged, sgn, veh, patch)
+                  contact, cover, engaged, sgn, veh, patch, np.nan)
     for j in range(N_EVENTS):
         g[j] = r[j]
     return r[k]
@@ -835,6 +852,23 @@ def _omega_max(ap, dp):
 
 
 @njit(cache=True)
+def _patch_steps(ap, dp, step_per_omega):
+    """RK4 steps [s] of the enveloping tire with the cover moving with the generator (MMR engaged,
+    or the rigid drive) and with the cover held on a stop.
+
+    :func:`_omega_max` bounds the stiffest rate by the trace of the stiffness over the masses
+    with the whole tire on the bare cover; that is the enveloping tire's bound only while the
+    clutch slips. Engaged, the cover moves with the generator's equivalent mass (``M_b + M_e``);
+    held, it does not move at all. The point follower keeps the single bound (its results stay
+    as they were); the smooth patch force has no contact events that a longer step could miss.
+    """
+    w2_axle = ap[A_KS] / ap[A_MS] + (ap[A_KS] + ap[A_KU]) / ap[A_MU]
+    floor = max(ap[A_CS] * (1.0 / ap[A_MU] + 1.0 / ap[A_MS]), _omega_cover(dp))
+    w_engaged = math.sqrt(w2_axle + (ap[A_KU] + dp[D_KB]) / (dp[D_MB] + dp[D_ME]))
+    return step_per_omega / max(w_engaged, floor), step_per_omega / max(math.sqrt(w2_axle), floor)
+
+
+@njit(cache=True)
 def _omega_cover(dp):
     """Upper bound of the fastest rate [1/s] of the cover and generator without a tire."""
     cb = dp[D_CE] + dp[D_CM]
@@ -896,6 +930,10 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
     peak_p = ce * (s[S_W] * s[S_W] if mmr else s[S_VB] * s[S_VB])
     peak_acc = 0.0
     h_act = step_per_omega / _omega_max(ap, dp)
+    h_engaged = h_act
+    h_held = h_act
+    if patch is not None and a > 0.0:
+        h_engaged, h_held = _patch_steps(ap, dp, step_per_omega)
     h_free = step_per_omega / _omega_cover(dp)
     t_lim = t_next - t_arr
     t_guard = L / V + MAX_ACTIVE_S
@@ -916,6 +954,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
     # with every step: a burst of switches (contact chatter) is resolved, a lone event costs nothing
     h_cap = np.inf
     t_event = -np.inf
+    f_tc0 = 0.0    # tire force on the cover at the step's start (set with f0 at every mode check)
     while True:
         if veh and t >= t_leave * (1.0 - 1e-13):
             veh = False    # the tire has left the cover (however the last step ended)
@@ -946,8 +985,8 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
                     impact += _engage(s, mb, me)
                     engaged = True
                     sgn = 1.0 if vb >= 0.0 else -1.0
-            _deriv(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0)
-            _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, g0)
+            f_tc0 = _deriv(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0)
+            _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, g0, f_tc0)
         if veh:
             acc = abs(f0[S_VS])
             if acc > peak_acc:
@@ -979,7 +1018,11 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             break
         if t >= t_lim or t >= t_guard:
             break
-        h = min(h_act if veh else h_free, h_cap)
+        if patch is not None and veh and contact == PATCH:
+            # the enveloping tire: the stiffest rate of the mode the cover is in
+            h = min(h_held if cover != FREE else (h_engaged if (engaged or not mmr) else h_act), h_cap)
+        else:
+            h = min(h_act if veh else h_free, h_cap)
         t_stop = t_lim
         corner = False
         if veh:
@@ -994,9 +1037,9 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             h = t_stop - t
         else:
             corner = False
-        _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, s1)
-        _deriv(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, f1)
-        _events(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, g1)
+        f_mid = _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, s1)
+        f_tc1 = _deriv(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, f1)
+        _events(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, g1, f_tc1)
         first = -1
         theta_min = 2.0
         for k in range(N_EVENTS):
@@ -1010,10 +1053,17 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             # an event function may dip below zero and come back inside one step (a grazing
             # contact or stop): look at the minimum of its cubic along the step; the end slopes
             # are differences over the step (exact for the affine event functions)
+            fa = np.nan
+            fb = np.nan
+            if patch is not None and veh and contact == PATCH:
+                # the patch force is not affine in the state: its end slopes from the parabola
+                # through its values at the step's start, middle and end (no extra evaluations)
+                fa = f_tc0 + (4.0 * f_mid - 3.0 * f_tc0 - f_tc1)
+                fb = f_tc1 - (f_tc0 - 4.0 * f_mid + 3.0 * f_tc1)
             ga = _events_x(s[S_YU] + h * f0[S_YU], s[S_XB] + h * f0[S_XB], s[S_VB] + h * f0[S_VB],
-                           s[S_W] + h * f0[S_W], t + h, c, mmr, contact, cover, engaged, sgn, veh, patch)
+                           s[S_W] + h * f0[S_W], t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, fa)
             gb = _events_x(s1[S_YU] - h * f1[S_YU], s1[S_XB] - h * f1[S_XB], s1[S_VB] - h * f1[S_VB],
-                           s1[S_W] - h * f1[S_W], t, c, mmr, contact, cover, engaged, sgn, veh, patch)
+                           s1[S_W] - h * f1[S_W], t, c, mmr, contact, cover, engaged, sgn, veh, patch, fb)
             for k in range(N_EVENTS):
                 if g0[k] <= 0.0:
                     continue
@@ -1046,6 +1096,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
                 f0[i] = f1[i]
             for k in range(N_EVENTS):
                 g0[k] = g1[k]
+            f_tc0 = f_tc1
             t += h
             h_cap *= 2.0
             if corner and contact == FLUSH:
@@ -1057,11 +1108,11 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
         he = theta_min * h
         for _ in range(4):
             _rk4(s, f0, t, he, c, mmr, contact, cover, engaged, sgn, veh, patch, s1)
-            _deriv(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, patch, f1)
+            f_tc1 = _deriv(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, patch, f1)
             # the interpolant may order two nearly simultaneous events wrongly (a cover grazing
             # its stop as the tire lifts off): if another event has fired by the end of the redo,
             # it came first, so redo again to it
-            _events(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, patch, g1)
+            _events(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, patch, g1, f_tc1)
             again = -1
             th_again = 2.0
             for k in range(N_EVENTS):
