@@ -1207,7 +1207,9 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
     over = g_peak > min(dp[D_W_SPEED], dp[D_W_VOLTAGE], dp[D_W_CURRENT], w_power)
     out[O_ENERGY] = e_elec
     if rated:
-        e_conv += dp[D_LOAD] * s[S_EE]
+        # (a sum of the load share and the steps' excesses: an axle whose energy was all above
+        # the voltage cut-off ends at a round-off from zero)
+        e_conv = max(e_conv + dp[D_LOAD] * s[S_EE], 0.0)
         out[O_ENERGY_LOAD] = e_conv
         out[O_CLIPPED] = max(e_elec * dp[D_LOAD] - e_conv, 0.0)
     else:
