@@ -30,10 +30,13 @@ or slipping) every force is linear in the state and the profile input is linear 
 The enveloping tire (``A_PATCH`` > 0, docs/physics.md) is one smooth contact mode ``PATCH``:
 its force on the wheel and on the cover is a closed-form integral over the contact patch,
 continuous in the state, so it needs no contact events; the corners passed by both ends of
-the patch are step ends. The converter's energy within the ratings is summed per accepted
-step from the states (exact while the step stays on one piece of its power law); a step whose
-generator speed crosses a rating's kink is integrated piecewise on its interpolant (the
-voltage cut-off makes the integrand jump).
+the patch are step ends, and the step follows the stiffest rate of the cover's mode
+(:func:`_patch_steps`). Its code is a compile-time switch (``patch``: None or True, see
+:func:`simulate_streams`): the point follower's loop has none of it. The converter's energy
+within the ratings is the load's share of the electrical energy plus, for each accepted step
+that reaches above the converter law's first kink, its excess (:func:`_converter_excess`:
+exact on one piece of the law from the states; a step across a kink is integrated piecewise on
+its interpolant, as the voltage cut-off makes the integrand jump); unrated designs skip it.
 
 Streams of axles (one per bump) are independent and run in parallel (``prange``); the cover
 and generator state carries from axle to axle within a stream.
