@@ -35,7 +35,7 @@ TABLES = ("axles", "hourly", "daily", "classes", "sizing", "soc")
 
 def check_drive(drive: str) -> str:
     """``drive`` if it is one the kernel has, else a one-line InputError naming the parameter ``drive``."""
-    from sbeh_yield.harvest.axles import DRIVES
+    from sbeh_yield.harvest.constants import DRIVES  # not the kernel: numba loads while SUMO runs
 
     if drive not in DRIVES:
         raise InputError(f"unknown drive {drive!r} (known: {', '.join(DRIVES)})", field="drive")

@@ -118,3 +118,29 @@ def test_no_fork_inside_a_pool_worker(monkeypatch):
     monkeypatch.delenv("SBEH_YIELD_COLLECTOR")
     monkeypatch.setattr(layer, "FORK_SUMO", False)
     assert not layer._fork_sumo()
+
+
+def test_sumo_starts_before_numba_is_loaded(tmp_path):
+    """The run forks SUMO before anything imports numba (0.3 s of import, 0.5-1 s of first use):
+    the harvest's kernels load in the parent while the child steps (``ModelChain.warm_up``)."""
+    import subprocess
+    import sys
+
+    code = f"""
+import sys
+from sbeh_yield.traffic import driver
+real = driver._run_forked
+def spy(*a, **kw):
+    print("numba at fork:", "numba" in sys.modules, flush=True)
+    return real(*a, **kw)
+driver._run_forked = spy
+from sbeh_yield.batch.run import run_scenario
+run_scenario({str(make_road(tmp_path / "road", vph=300, end_s=120, sim_end_s=120))!r}, seeds=1,
+             store={str(tmp_path / "store")!r}, workers=1)
+print("numba after:", "numba" in sys.modules)
+"""
+    env = dict(os.environ, SBEH_YIELD_CACHE=str(tmp_path / "cache"))
+    env.pop("SBEH_YIELD_COLLECTOR", None)
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
+    assert out.returncode == 0, out.stderr[-2000:]
+    assert "numba at fork: False" in out.stdout and "numba after: True" in out.stdout, out.stdout
