@@ -1,7 +1,5 @@
 """``python -m sbeh_yield``: the ``sbeh-yield`` command line."""
 
-import sys
+from sbeh_yield.cli.main import command_line
 
-from sbeh_yield.cli.main import main
-
-sys.exit(main())
+command_line()

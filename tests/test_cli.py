@@ -18,6 +18,24 @@ def test_version_and_python_dash_m():
     assert out.returncode == 0 and out.stdout.strip() == f"sbeh-yield {__version__}"
 
 
+def test_the_program_exits_with_mains_code_and_its_reports_whole(tmp_path):
+    """``python -m sbeh_yield`` (and the ``sbeh-yield`` script, the same function) exits with the
+    code :func:`main` returned; the exit without the last garbage collections loses nothing."""
+    bad = subprocess.run([sys.executable, "-m", "sbeh_yield", "run", str(tmp_path / "missing"), "--out",
+                          str(tmp_path / "o")], capture_output=True, text=True)
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "missing" in bad.stderr
+    from sbeh_yield.paths import data_dir
+
+    out = tmp_path / "counts"
+    ok = subprocess.run([sys.executable, "-m", "sbeh_yield", "counts", str(data_dir() / "counts" / "sample_counts.csv"),
+                         "--out", str(out), "--no-plots", "-q"], capture_output=True, text=True)
+    assert ok.returncode == 0, ok.stderr
+    import pandas as pd
+
+    daily = pd.read_parquet(out / "daily.parquet")  # complete Parquet files: footers written
+    assert len(daily) and (daily["energy_wh"] > 0).all()
+
+
 @pytest.mark.parametrize("command", COMMANDS)
 def test_every_command_takes_quiet_and_verbose(command, capsys):
     with pytest.raises(SystemExit) as exit_:

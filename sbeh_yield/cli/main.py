@@ -10,6 +10,7 @@ typed (``--drive``).
 from __future__ import annotations
 
 import argparse
+import gc
 import importlib
 import logging
 import signal
@@ -88,5 +89,15 @@ def main(argv: list[str] | None = None) -> int:
             signal.signal(signal.SIGTERM, previous)
 
 
+def command_line() -> None:
+    """The ``sbeh-yield`` program: :func:`main`, then exit without the interpreter's last garbage
+    collections over every object pandas, numba and SUMO made (0.2 s of a run's exit, measured;
+    everything is written and closed by then, and ``atexit`` work still runs). Not in :func:`main`,
+    which tests and notebooks call: there frozen garbage would never be freed."""
+    code = main()
+    gc.freeze()
+    sys.exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    command_line()
