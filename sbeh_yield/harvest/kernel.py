@@ -22,6 +22,11 @@ or slipping) every force is linear in the state and the profile input is linear 
   one (nearly simultaneous events in the right order);
 * the right-hand side and the event functions are written on scalars, not on the scratch
   arrays: numba keeps the stages in registers (2.3x faster than the array form);
+* what every step runs (the RK4 stages, the event functions, the step's peak power) is inlined
+  at numba's IR level (``inline="always"``: 1.8x faster than calls); what only an event or a
+  flush entry runs (:func:`_event_at`, :func:`_cubic_dip`, :func:`_try_flush`, :func:`_flush_ok`;
+  :func:`_event_root` and the stop and clutch impacts) is a call: that halves the first compile
+  (both tire models 204 -> 113 s, peak memory 2.0 -> 1.2 GB) at a rate within noise (-0-4 %);
 * energy terms (electrical, mechanical, tire work) integrated as extra RK4 states, impact
   losses booked exactly at each impact;
 * once the tire has left and the cover rests on the upper stop, the coasting generator decays
@@ -455,7 +460,7 @@ def _hermite(s0, f0, s1, f1, h, theta, i):
     return h00 * s0[i] + h10 * h * f0[i] + h01 * s1[i] + h11 * h * f1[i]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, tmp, g):
     """Event function k on the step's cubic Hermite interpolant at fraction x (``g`` gets all of them)."""
     # the event functions read only these components
@@ -467,7 +472,7 @@ def _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, 
     return r[k]
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _cubic_dip(g0, hd0, g1, hd1):
     """Fraction of a step at which the cubic Hermite through ``g0``, ``g1`` with end slopes
     ``hd0``, ``hd1`` (per step) has an interior minimum <= 0, or -1 if it has none.
@@ -570,14 +575,14 @@ def _event_root(k, g_start, g_end, b_end, s0, f0, s1, f1, t, h, c, mmr, contact,
     return b
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _flush_ok(s, t, c, mmr, engaged):
     """Whether the tire can hold the cover flush with the road: 0 <= force needed <= tire force."""
     need = _flush_force(s, c, mmr, engaged)
     return 0.0 <= need <= c[P_KU] * (c[P_D0] - s[S_YU])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True)
 def _try_flush(s, t, c, mmr, engaged):
     """Enter FLUSH after a tire switch between cover and road if the contact has become a Zeno
     sequence (relative speed below ZENO_V_MPS) and the tire can hold the cover flush.
