@@ -18,7 +18,8 @@ SUMO files copied into a scratch folder with the bump file of ``tests/data/real`
   beyond SUMO whatever the traffic (target <= 1.0 s); ``fixed_raw_s`` without the subtraction;
 - ``dependency_floor_s``: a fresh Python importing what every run needs (pandas, pyarrow's
   Parquet writer, numba and one cached ``njit`` function called: numba's first use loads its
-  type registries and imports scipy.linalg for its BLAS check), measured in the same rounds;
+  type registries and imports scipy.linalg for its BLAS check) and exiting as the program does
+  (without the interpreter's final collections), measured in the same rounds;
   ``fixed_beyond_floor_s`` = ``fixed_s`` - that: the fixed cost of sbeh-yield's own code.
 
 The commands are interleaved ``--repeat`` times; the fastest of each counts.
@@ -59,7 +60,9 @@ def _measured(cmd: list[str], env: dict) -> tuple[float, float]:
 
 #: A module with one cached numba function: its first call in a fresh process is numba's own
 #: start-up cost (what the harvest kernel and the storage model pay before their first call).
-FLOOR_MODULE = """import numba
+FLOOR_MODULE = """import gc
+
+import numba
 import pandas
 import pyarrow.parquet
 
@@ -70,6 +73,7 @@ def one(x):
 
 
 one(1.0)
+gc.freeze()  # as the sbeh-yield program does before it exits (no final collections)
 """
 
 
