@@ -25,8 +25,9 @@ or slipping) every force is linear in the state and the profile input is linear 
 * what every step runs (the RK4 stages, the event functions, the step's peak power) is inlined
   at numba's IR level (``inline="always"``: 1.8x faster than calls); what only an event or a
   flush entry runs (:func:`_event_at`, :func:`_cubic_dip`, :func:`_try_flush`, :func:`_flush_ok`;
-  :func:`_event_root` and the stop and clutch impacts) is a call: that halves the first compile
-  (both tire models 204 -> 113 s, peak memory 2.0 -> 1.2 GB) at a rate within noise (-0-4 %);
+  :func:`_event_root` and the stop and clutch impacts) is a call, and the step and its redo up
+  to an event share one RK4 site: the first compile of both tire models 204 -> 90 s on one
+  core, peak memory 2.0 -> 1.0 GB, results bit-identical, the rate within noise;
 * energy terms (electrical, mechanical, tire work) integrated as extra RK4 states, impact
   losses booked exactly at each impact;
 * once the tire has left and the cover rests on the upper stop, the coasting generator decays
@@ -1045,52 +1046,83 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             h = t_stop - t
         else:
             corner = False
-        f_mid = _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, s1)
-        f_tc1 = _deriv(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, f1)
-        _events(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, g1, f_tc1)
+        # the step, and after an event the step redone exactly up to it (one RK4 site: numba
+        # inlines it once); the interpolant may order two nearly simultaneous events wrongly (a
+        # cover grazing its stop as the tire lifts off): if another event has fired by the end of
+        # a redo, it came first, so redo again to it (up to 4 redos)
+        hs = h
+        redo = 0
         first = -1
         theta_min = 2.0
-        for k in range(N_EVENTS):
-            if g1[k] <= 0.0:
-                th = _event_root(k, g0[k], g1[k], 1.0, s, f0, s1, f1, t, h, c, mmr, contact, cover, engaged,
-                                 sgn, veh, patch, tmp, gs)
-                if th < theta_min:
-                    theta_min = th
-                    first = k
-        if first < 0:
-            # an event function may dip below zero and come back inside one step (a grazing
-            # contact or stop): look at the minimum of its cubic along the step; the end slopes
-            # are differences over the step (exact for the affine event functions)
-            fa = np.nan
-            fb = np.nan
-            if patch is not None and veh and contact == PATCH:
-                # the patch force is not affine in the state: its end slopes from the parabola
-                # through its values at the step's start, middle and end (no extra evaluations)
-                fa = f_tc0 + (4.0 * f_mid - 3.0 * f_tc0 - f_tc1)
-                fb = f_tc1 - (f_tc0 - 4.0 * f_mid + 3.0 * f_tc1)
-            ga = _events_x(s[S_YU] + h * f0[S_YU], s[S_XB] + h * f0[S_XB], s[S_VB] + h * f0[S_VB],
-                           s[S_W] + h * f0[S_W], t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, fa)
-            gb = _events_x(s1[S_YU] - h * f1[S_YU], s1[S_XB] - h * f1[S_XB], s1[S_VB] - h * f1[S_VB],
-                           s1[S_W] - h * f1[S_W], t, c, mmr, contact, cover, engaged, sgn, veh, patch, fb)
-            for k in range(N_EVENTS):
-                if g0[k] <= 0.0:
-                    continue
-                hd0 = ga[k] - g0[k]
-                hd1 = g1[k] - gb[k]
-                rise = g1[k] - g0[k]
-                # the cubic is the chord plus x (1 - x) times a bracket bounded by its end slopes' excess
-                if min(g0[k], g1[k]) > 0.25 * max(abs(hd0 - rise), abs(hd1 - rise)):
-                    continue
-                th_dip = _cubic_dip(g0[k], hd0, g1[k], hd1)
-                if th_dip > 0.0:
-                    g_dip = _event_at(k, th_dip, s, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn,
-                                      veh, patch, tmp, gs)
-                    if g_dip <= 0.0:
-                        th = _event_root(k, g0[k], g_dip, th_dip, s, f0, s1, f1, t, h, c, mmr, contact, cover,
+        while True:
+            f_mid = _rk4(s, f0, t, hs, c, mmr, contact, cover, engaged, sgn, veh, patch, s1)
+            f_tc1 = _deriv(s1, t + hs, c, mmr, contact, cover, engaged, sgn, veh, patch, f1)
+            _events(s1, t + hs, c, mmr, contact, cover, engaged, sgn, veh, patch, g1, f_tc1)
+            if redo > 0:
+                again = -1
+                th_again = 2.0
+                for k in range(N_EVENTS):
+                    if k != first and g0[k] > 0.0 and g1[k] <= 0.0:
+                        th = _event_root(k, g0[k], g1[k], 1.0, s, f0, s1, f1, t, hs, c, mmr, contact, cover,
                                          engaged, sgn, veh, patch, tmp, gs)
-                        if th < theta_min:
-                            theta_min = th
-                            first = k
+                        if th < th_again:
+                            th_again = th
+                            again = k
+                if again < 0:
+                    break
+                first = again
+                hs *= th_again
+                if redo == 4:
+                    break
+                redo += 1
+                continue
+            first = -1
+            theta_min = 2.0
+            for k in range(N_EVENTS):
+                if g1[k] <= 0.0:
+                    th = _event_root(k, g0[k], g1[k], 1.0, s, f0, s1, f1, t, h, c, mmr, contact, cover, engaged,
+                                     sgn, veh, patch, tmp, gs)
+                    if th < theta_min:
+                        theta_min = th
+                        first = k
+            if first < 0:
+                # an event function may dip below zero and come back inside one step (a grazing
+                # contact or stop): look at the minimum of its cubic along the step; the end slopes
+                # are differences over the step (exact for the affine event functions)
+                fa = np.nan
+                fb = np.nan
+                if patch is not None and veh and contact == PATCH:
+                    # the patch force is not affine in the state: its end slopes from the parabola
+                    # through its values at the step's start, middle and end (no extra evaluations)
+                    fa = f_tc0 + (4.0 * f_mid - 3.0 * f_tc0 - f_tc1)
+                    fb = f_tc1 - (f_tc0 - 4.0 * f_mid + 3.0 * f_tc1)
+                ga = _events_x(s[S_YU] + h * f0[S_YU], s[S_XB] + h * f0[S_XB], s[S_VB] + h * f0[S_VB],
+                               s[S_W] + h * f0[S_W], t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, fa)
+                gb = _events_x(s1[S_YU] - h * f1[S_YU], s1[S_XB] - h * f1[S_XB], s1[S_VB] - h * f1[S_VB],
+                               s1[S_W] - h * f1[S_W], t, c, mmr, contact, cover, engaged, sgn, veh, patch, fb)
+                for k in range(N_EVENTS):
+                    if g0[k] <= 0.0:
+                        continue
+                    hd0 = ga[k] - g0[k]
+                    hd1 = g1[k] - gb[k]
+                    rise = g1[k] - g0[k]
+                    # the cubic is the chord plus x (1 - x) times a bracket bounded by its end slopes' excess
+                    if min(g0[k], g1[k]) > 0.25 * max(abs(hd0 - rise), abs(hd1 - rise)):
+                        continue
+                    th_dip = _cubic_dip(g0[k], hd0, g1[k], hd1)
+                    if th_dip > 0.0:
+                        g_dip = _event_at(k, th_dip, s, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn,
+                                          veh, patch, tmp, gs)
+                        if g_dip <= 0.0:
+                            th = _event_root(k, g0[k], g_dip, th_dip, s, f0, s1, f1, t, h, c, mmr, contact, cover,
+                                             engaged, sgn, veh, patch, tmp, gs)
+                            if th < theta_min:
+                                theta_min = th
+                                first = k
+            if first < 0:
+                break
+            hs = theta_min * h
+            redo = 1
         if first < 0:
             if rated:
                 gi = S_W if mmr else S_VB
@@ -1112,28 +1144,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
                 contact = COVER if _profile_rate(t * (1.0 + 1e-12) + 1e-15, c) > s[S_VB] else ROAD
                 need_check = True
             continue
-        # redo the step exactly up to the event, then switch the mode
-        he = theta_min * h
-        for _ in range(4):
-            _rk4(s, f0, t, he, c, mmr, contact, cover, engaged, sgn, veh, patch, s1)
-            f_tc1 = _deriv(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, patch, f1)
-            # the interpolant may order two nearly simultaneous events wrongly (a cover grazing
-            # its stop as the tire lifts off): if another event has fired by the end of the redo,
-            # it came first, so redo again to it
-            _events(s1, t + he, c, mmr, contact, cover, engaged, sgn, veh, patch, g1, f_tc1)
-            again = -1
-            th_again = 2.0
-            for k in range(N_EVENTS):
-                if k != first and g0[k] > 0.0 and g1[k] <= 0.0:
-                    th = _event_root(k, g0[k], g1[k], 1.0, s, f0, s1, f1, t, he, c, mmr, contact, cover, engaged,
-                                     sgn, veh, patch, tmp, gs)
-                    if th < th_again:
-                        th_again = th
-                        again = k
-            if again < 0:
-                break
-            first = again
-            he *= th_again
+        he = hs
         # the power just before the switch (an impact stops a rigid generator dead)
         if rated:
             gi = S_W if mmr else S_VB
