@@ -1,6 +1,6 @@
 """Kernel throughput on a realistic traffic mix, against the slow reference in the same run.
 
-    python benchmarks/kernel.py [--copies N] [--sample N] [--tires point,enveloping] [--json]
+    python benchmarks/kernel.py [--copies N] [--sample N] [--tires point,enveloping] [--compile] [--json]
 
 Takes a day of real traffic over the campus bumps from the traffic layer (SUMO), copied onto
 many bumps, times ``harvest.harvest`` (all cores, numba compiled beforehand) for each tire
@@ -156,6 +156,43 @@ def measure(axles: pd.DataFrame, design, drive: str, tire: str | None, repeat: i
     }
 
 
+#: A fresh process with an empty numba cache: its first harvest with each tire compiles the kernel.
+COMPILE_PROBE = """import json, sys, time
+import pandas as pd
+from sbeh_yield.harvest import axles as hv
+from sbeh_yield.inputs.design import load_design
+axles = pd.read_parquet(sys.argv[1])
+design = load_design("paper-prototype")
+out = {}
+for tire in sys.argv[2].split(","):
+    t0 = time.perf_counter()
+    hv.harvest(axles, design, sys.argv[3], tire=tire)
+    out[tire] = round(time.perf_counter() - t0, 2)
+print(json.dumps(out))
+"""
+
+
+def first_compile(axles: pd.DataFrame, tires: list[str], drive: str) -> dict:
+    """Wall time [s] of the first harvest per tire model on an empty numba cache (the kernel's
+    compile, once per machine), and the process's peak memory [MB]."""
+    import os
+    import subprocess
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="sbeh-bench-compile-") as tmp:
+        path = Path(tmp) / "axles.parquet"
+        axles.head(200).to_parquet(path)
+        env = dict(os.environ, NUMBA_CACHE_DIR=str(Path(tmp) / "numba"),
+                   PYTHONPATH=os.pathsep.join(filter(None, [str(ROOT), os.environ.get("PYTHONPATH")])))
+        proc = subprocess.Popen([sys.executable, "-c", COMPILE_PROBE, str(path), ",".join(tires), drive],
+                                stdout=subprocess.PIPE, env=env)
+        out = proc.stdout.read()
+        _, status, usage = os.wait4(proc.pid, 0)  # this child's own peak, not earlier children's
+        if os.waitstatus_to_exitcode(status) != 0:
+            sys.exit("the compile probe failed")
+    return {"first_harvest_s": json.loads(out), "peak_rss_mb": round(usage.ru_maxrss / 1024)}
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--copies", type=int, default=60, help="copies of the campus day's bump streams")
@@ -163,6 +200,8 @@ def main(argv=None) -> int:
     ap.add_argument("--drive", choices=hv.DRIVES, default="mmr")
     ap.add_argument("--repeat", type=int, default=3, help="timed kernel runs (the fastest counts)")
     ap.add_argument("--tires", default="point,enveloping", help="tire models measured besides the default")
+    ap.add_argument("--compile", action="store_true",
+                    help="also time the kernel's first compile per tire model (a fresh process, empty numba cache)")
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args(argv)
 
@@ -174,6 +213,8 @@ def main(argv=None) -> int:
     # the default: every axle model's own tire (all bundled vehicles: enveloping)
     default = tires.get("enveloping") or measure(axles, design, args.drive, None, args.repeat, args.sample)
     result = dict(default, default_tire="each axle model's own (enveloping for every bundled vehicle)", tires=tires)
+    if args.compile:
+        result["first_compile"] = first_compile(axles, [t for t in args.tires.split(",") if t], args.drive)
     if args.json:
         print(json.dumps(result))
         return 0
@@ -190,6 +231,9 @@ def main(argv=None) -> int:
         print(f"energy error vs reference: max {r['max_energy_rel_error']:.2%}, mean {r['mean_energy_rel_error']:.3%}")
         print(f"energy error vs step 0.02 on {r['fine_step_axles']:,} axles in streams: max "
               f"{r['max_energy_rel_error_vs_fine_step']:.2%}, total {r['total_energy_rel_error_vs_fine_step']:.4%}")
+    if args.compile:
+        fc = result["first_compile"]
+        print(f"first compile (empty numba cache): {fc['first_harvest_s']} s, peak {fc['peak_rss_mb']} MB")
     return 0
 
 
