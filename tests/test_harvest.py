@@ -105,14 +105,23 @@ def test_designs_by_name_per_bump():
     np.testing.assert_array_equal(by_name["energy_j"], direct["energy_j"])
 
 
-def test_round_off_negative_energies_are_zero_and_real_negatives_are_kept():
-    import numpy as np
-
-    from sbeh_yield.harvest import axles as hv
-    from sbeh_yield.harvest import kernel
-
-    cols = np.zeros((kernel.N_OUT, 3))
-    i = kernel.OUTPUT_NAMES.index("energy_load_j")
-    cols[i] = [-2.84217094e-14, -1e-3, 5.0]  # campus trailers gave the first (issue 14 merge)
-    out = hv._without_roundoff(cols)
-    assert out[i].tolist() == [0.0, -1e-3, 5.0]
+def test_energies_are_never_below_zero_not_even_by_round_off():
+    """The kernel clamps the converter's share at zero (a sum of the load share and each step's
+    excess above a kink: an axle whose energy all came above the voltage cut-off, the generator
+    still spinning from the axle before, ended at -2.8e-14 J on campus trailers, which the output
+    check refused). Strictly >= 0 over a dense stream of heavy and light axles whose state carries
+    from one to the next; some of them do end at exactly zero load energy."""
+    rng = np.random.default_rng(0)
+    n = 2000
+    load_range_kg = {"truck-drive": (6000.0, 11500.0), "trailer": (3000.0, 9000.0),
+                     "car-front": (500.0, 900.0), "car-rear": (400.0, 800.0)}
+    models = rng.choice(list(load_range_kg), n)
+    lo, hi = np.array([load_range_kg[m] for m in models]).T
+    ax = pd.DataFrame({"bump_id": "b", "lane_index": 0, "vehicle_id": [f"v{i}" for i in range(n)],
+                       "axle_index": 0, "time_s": np.cumsum(rng.uniform(0.1, 1.5, n)),
+                       "speed_mps": rng.uniform(1.0, 20.0, n), "axle_load_kg": rng.uniform(lo, hi),
+                       "axle_model": models})
+    out = hv.harvest(ax, DESIGN)
+    assert (out["energy_load_j"] == 0.0).any() and (out["clipped_energy_j"] == 0.0).any()
+    for col in ("energy_j", "energy_load_j", "clipped_energy_j"):
+        assert (out[col].to_numpy() >= 0.0).all(), col

@@ -231,25 +231,9 @@ def harvest(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | None =
                                          np.full(len(counts), drive == "mmr"), np.ascontiguousarray(time_s[order]),
                                          np.ascontiguousarray(speed[order]), np.ascontiguousarray(params[order]),
                                          float(step_per_omega))
-    result = _with_results(axles, _without_roundoff(kernel.unsort_columns(out_sorted, order)))
+    result = _with_results(axles, kernel.unsort_columns(out_sorted, order))
     # the model chain's output check (sbeh_yield.bounds.check_axle_results): a defect raises
     return bounds.check_axle_results(result, stroke_m=table[design_idx, kernel.D_X][unit_id])
-
-
-#: Energies [J] this far below zero are the round-off of a difference (the converter's share of
-#: an axle that never reached a rating is the electrical energy minus a zero excess, summed over
-#: steps: -2.8e-14 J seen on campus trailers); they are zero. Anything lower is left for
-#: :func:`sbeh_yield.bounds.check_axle_results` to refuse.
-ROUNDOFF_J = 1e-9
-
-
-def _without_roundoff(columns: np.ndarray) -> np.ndarray:
-    """``columns`` (float64[N_OUT, n_axles]) with round-off negatives of the energies set to 0."""
-    for name in ("energy_j", "energy_load_j", "clipped_energy_j"):
-        if name in kernel.OUTPUT_NAMES:
-            row = columns[kernel.OUTPUT_NAMES.index(name)]
-            row[(row < 0.0) & (row > -ROUNDOFF_J)] = 0.0
-    return columns
 
 
 def _with_results(axles: pd.DataFrame, columns: np.ndarray) -> pd.DataFrame:
