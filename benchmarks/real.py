@@ -7,7 +7,8 @@ SUMO files copied into a scratch folder with the bump file of ``tests/data/real`
 
 - ``run_wall_s``: ``sbeh-yield run <scenario> --no-plots --quiet`` in a fresh process (imports,
   scenario loading, the SUMO run with the detectors, parsing, harvest, budgets, sizing, the
-  Parquet reports), the network preparation cached beforehand (a run of the same scenario);
+  Parquet reports) after one run of the same command beforehand (the network preparation is
+  cached, numba's cache filled and SUMO's launch kept for the next run: traffic/prelaunch.py);
 - ``sumo_wall_s``: the ``sumo`` binary on the same prepared network, routes and period (the
   traffic layer's own command line without the detectors);
 - ``end_to_end_ratio`` = run / sumo (target <= 1.25), and the same for CPU time
@@ -22,7 +23,11 @@ SUMO files copied into a scratch folder with the bump file of ``tests/data/real`
   (without the interpreter's final collections), measured in the same rounds;
   ``fixed_beyond_floor_s`` = ``fixed_s`` - that: the fixed cost of sbeh-yield's own code.
 
-The commands are interleaved ``--repeat`` times; the fastest of each counts.
+The commands are interleaved ``--repeat`` times (each round alternates which of the pair runs
+first). This VM's speed drifts by 10-40 % over minutes, so the ratios are **paired**: each
+round's run against the ``sumo`` run beside it, and the median of the rounds' ratios counts
+(``end_to_end_ratio``, ``fixed_s``; each round's in ``rounds``); ``end_to_end_ratio_best`` is
+the fastest run against the fastest ``sumo`` (the figure before paired rounds).
 """
 
 from __future__ import annotations
@@ -30,6 +35,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -116,23 +122,33 @@ def bench_scenario(name: str, repeat: int, seed: int = 1) -> dict:
             for key, end_s in (("", PERIODS[name]), ("empty_", EMPTY_END_S)):
                 out = tmp / f"out{i}{key}"
                 run, sumo = _commands(folder, out, end_s, seed)
-                if i == 0 and not key:
-                    _measured(run, env)  # warm: network preparation, numba's cache
+                if i == 0:
+                    _measured(run, env)  # warm: network preparation, numba's cache, the kept launch
                     subprocess.run(["rm", "-rf", str(out)])
-                runs[f"{key}run"].append(_measured(run, env))
-                runs[f"{key}sumo"].append(_measured(sumo, env))
+                pair = (("run", run), ("sumo", sumo))
+                for what, cmd in (pair if i % 2 == 0 else pair[::-1]):
+                    runs[f"{key}{what}"].append(_measured(cmd, env))
             runs["floor"].append(_measured(floor, env))
     best = {k: (min(w for w, _ in v), min(c for _, c in v)) for k, v in runs.items()}
     (rw, rc), (sw, scpu) = best["run"], best["sumo"]
     (ew, ec), (esw, escpu) = best["empty_run"], best["empty_sumo"]
     floor_w = best["floor"][0]
+    rounds = [{"run_wall_s": round(r[0], 3), "sumo_wall_s": round(s[0], 3),
+               "end_to_end_ratio": round(r[0] / s[0], 3), "cpu_ratio": round(r[1] / s[1], 3),
+               "fixed_s": round(er[0] - es[0], 3), "dependency_floor_s": round(f[0], 3)}
+              for r, s, er, es, f in zip(runs["run"], runs["sumo"], runs["empty_run"],
+                                         runs["empty_sumo"], runs["floor"])]
+    fixed = statistics.median(x["fixed_s"] for x in rounds)
     return {"period_s": PERIODS[name], "seed": seed, "run_wall_s": round(rw, 3),
-            "sumo_wall_s": round(sw, 3), "end_to_end_ratio": round(rw / sw, 3),
+            "sumo_wall_s": round(sw, 3),
+            "end_to_end_ratio": round(statistics.median(x["end_to_end_ratio"] for x in rounds), 3),
+            "end_to_end_ratio_best": round(rw / sw, 3),
             "run_cpu_s": round(rc, 3), "sumo_cpu_s": round(scpu, 3),
-            "cpu_ratio": round(rc / scpu, 3), "fixed_s": round(ew - esw, 3),
+            "cpu_ratio": round(statistics.median(x["cpu_ratio"] for x in rounds), 3),
+            "fixed_s": round(fixed, 3),
             "fixed_cpu_s": round(ec - escpu, 3), "fixed_raw_s": round(ew, 3),
             "empty_sumo_wall_s": round(esw, 3), "dependency_floor_s": round(floor_w, 3),
-            "fixed_beyond_floor_s": round(ew - esw - floor_w, 3)}
+            "fixed_beyond_floor_s": round(fixed - floor_w, 3), "rounds": rounds}
 
 
 def main() -> None:

@@ -1,11 +1,8 @@
 """sbeh-yield: energy yield of speed-bump energy harvesters under SUMO traffic."""
 
-from importlib.metadata import PackageNotFoundError, version as _version
-
-try:
-    __version__ = _version("sbeh-yield")
-except PackageNotFoundError:  # running from a source tree that is not installed
-    __version__ = "0.0.0+unknown"
+#: The package's version, the one place it is written (pyproject.toml reads it from here:
+#: ``[tool.hatch.version]``); importlib.metadata would cost every run 0.06-0.1 s of imports.
+__version__ = "0.1.0"
 
 from sbeh_yield.errors import InputError  # noqa: E402
 from sbeh_yield.api import (counts_axles, design_sweep, harvest_counts, hourly_budget,  # noqa: E402

@@ -24,7 +24,6 @@ import os
 import socket
 import threading
 import time
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from typing import Callable, Iterator
 
 from sbeh_yield.batch.units import Unit
@@ -153,6 +152,7 @@ class LocalEngine:
                 yield u, execute(work, u, progress=report)
             return
         import multiprocessing
+        from concurrent.futures import ProcessPoolExecutor, as_completed  # 0.03 s: only for a pool
 
         pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"),
                                    initializer=_init_pool_worker, initargs=(numba_threads(n),))

@@ -318,25 +318,18 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
     table = pd.concat(frames, ignore_index=True)
     out = harvest(table, variant_designs, drive, unit_columns=tuple(["variant"] + keys),
                   source="sensitivity sample")
-    harvested = out.groupby(["variant", "bump_id"])[["energy_j", "energy_load_j"]].sum()
+    bumps = sorted(sample["bump_id"].unique())
     design_of = sample.drop_duplicates("bump_id").set_index("bump_id")["design"]
-    parts = []
-    for i, rep in enumerate(representative):
-        part = harvested.loc[rep].copy()
-        eff = design_of.reindex(part.index).map(
-            {n: d.power_electronics_efficiency for n, d in designs_of_variant[i].items()})
-        part["energy_delivered_j"] = part["energy_load_j"].to_numpy() * eff.to_numpy(dtype=float)
-        parts.append(part.assign(variant=i).set_index("variant", append=True).reorder_levels(["variant", "bump_id"]))
-    sums = pd.concat(parts)
+    sums = _variant_sums(out, bumps, representative, designs_of_variant, design_of)
     counts = sample.groupby("bump_id").agg(sample_axles=("vehicle_id", "size"))
     counts["sample_vehicles"] = sample.drop_duplicates([c for c in ("seed", "bump_id", "vehicle_id")
                                                         if c in sample.columns]).groupby("bump_id").size()
     rows = []
-    for bump in sorted(sample["bump_id"].unique()):
-        e0 = sums.loc[(0, bump)]
+    for b, bump in enumerate(bumps):
+        e0 = sums[0][b]
         first_design = by_name[design_of[bump]]
         for j, (param, kind) in enumerate(params):
-            up, down = sums.loc[(1 + 2 * j, bump)], sums.loc[(2 + 2 * j, bump)]
+            up, down = sums[1 + 2 * j][b], sums[2 + 2 * j][b]
             row = {"bump_id": bump, "parameter": param, "kind": kind, "design": design_of[bump],
                    "base_value": float(getattr(first_design, param)) if kind == "design" else math.nan,
                    "rel_step": steps[param],
@@ -352,6 +345,24 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
             rows.append(row)
     sens = pd.DataFrame(rows)
     return pd.concat([sens, _mix_and_demand(base, sens)], ignore_index=True)
+
+
+def _variant_sums(out: pd.DataFrame, bumps: list, representative: list[int], designs_of_variant: list[dict],
+                  design_of: pd.Series) -> list[list[dict[str, float]]]:
+    """Per variant and bump (in ``bumps`` order) the summed ``energy_j``, ``energy_load_j`` and
+    ``energy_delivered_j`` [J] (the load energy times the variant's power electronics
+    efficiency); a variant harvested as another (``representative``) takes its sums."""
+    harvested = out.groupby(["variant", "bump_id"])[["energy_j", "energy_load_j"]].sum()
+    at = {key: n for n, key in enumerate(harvested.index)}
+    energy, load = harvested["energy_j"].to_numpy(), harvested["energy_load_j"].to_numpy()
+    names = [design_of[b] for b in bumps]
+    sums = []
+    for i, rep in enumerate(representative):
+        rows = [at[(rep, b)] for b in bumps]
+        eff = [float(designs_of_variant[i][n].power_electronics_efficiency) for n in names]
+        sums.append([{"energy_j": energy[r], "energy_load_j": load[r], "energy_delivered_j": load[r] * e}
+                     for r, e in zip(rows, eff)])
+    return sums
 
 
 def _steps(rel_step, names: list[str]) -> dict[str, float]:

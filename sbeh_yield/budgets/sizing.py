@@ -57,9 +57,12 @@ import numba
 import numpy as np
 import pandas as pd
 
+from sbeh_yield import startup
 from sbeh_yield.errors import InputError
 from sbeh_yield.paths import data_dir
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
+
+startup.numba_loaded()  # the program: numba's first use without SciPy's import (startup.py)
 
 HOURS_PER_MONTH = 730.5  # 365.25 d * 24 h / 12
 

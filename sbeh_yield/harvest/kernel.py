@@ -55,6 +55,10 @@ import math
 import numpy as np
 from numba import njit, prange
 
+from sbeh_yield import startup
+
+startup.numba_loaded()  # the program: numba's first use without SciPy's import (startup.py)
+
 GRAVITY_MPS2 = 9.80665
 
 # design parameter vector; the ratings are generator speeds referred to the cover [m/s] at which

@@ -41,6 +41,21 @@ TAG_NAME = "CACHEDIR.TAG"
 TAG = "Signature: 8a477f597d28d172789f06886806bc55\n# sbeh-yield cache of prepared SUMO networks and routes\n"
 
 
+#: Entries built or rebuilt, and files rewritten, in this process (:func:`writes`).
+_WRITES = [0]
+
+
+def note_write() -> None:
+    """Count a cache entry built or mended, or a cached file rewritten, in this process."""
+    _WRITES[0] += 1
+
+
+def writes() -> int:
+    """How many cache entries this process built or mended and cached files it rewrote (a
+    prelaunched SUMO that may have read them before is not used: :mod:`.prelaunch`)."""
+    return _WRITES[0]
+
+
 class CacheWarning(UserWarning):
     """The cache was damaged and repaired, or its location could not be used."""
 
@@ -203,6 +218,7 @@ def ensure(folder: Path, build: Callable[[Path], dict | None]) -> Entry:
             return _load(folder)
         warn(f"damaged cache entry ({why}); removed and rebuilt", folder)
         _remove(folder)
+    note_write()
     folder.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{folder.name}.", suffix=".part", dir=folder.parent))
     try:
@@ -247,5 +263,5 @@ def clear(where: Path | None = None) -> int:
     return n
 
 
-__all__ = ["CacheWarning", "Entry", "ensure", "damage", "root", "preferred_root", "fallback_root",
+__all__ = ["CacheWarning", "Entry", "ensure", "writes", "note_write", "damage", "root", "preferred_root", "fallback_root",
            "info", "clear", "DIGESTS", "ENV"]

@@ -42,11 +42,12 @@ import re
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterable
-
-import pandas as pd
+from typing import TYPE_CHECKING, Callable, Iterable
 
 from sbeh_yield.errors import InputError
+
+if TYPE_CHECKING:  # no pandas at import: a prelaunched SUMO child imports this module alone
+    import pandas as pd
 
 #: Simulated seconds between parsing rounds and progress reports.
 CHUNK_S = 600.0
@@ -154,8 +155,21 @@ class Sources:
                    scenario.sumo_config or scenario.toml_path)
 
 
+def full_args(args: list[str], work: Path, extra_args: Iterable[str] = ()) -> list[str]:
+    """SUMO's whole command line: ``args``, ``extra_args`` and the log options into ``work``."""
+    return [*args, *extra_args, "--no-warnings", "false", "--error-log", str(work / "sumo.error.log"),
+            "--log", str(work / "sumo.all.log")]
+
+
+def bump_lanes(detectors: "pd.DataFrame | None") -> tuple[tuple[str, str], ...] | None:
+    """``(bump_id, lane_id)`` of each detector (what the accounting at the end counts)."""
+    if detectors is None:
+        return None
+    return tuple(zip(map(str, detectors["bump_id"]), map(str, detectors["lane_id"])))
+
+
 def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Path,
-             sources: Sources, detectors: pd.DataFrame | None = None,
+             sources: Sources, detectors: "pd.DataFrame | None" = None,
              extra_args: Iterable[str] = (), end_early: bool = False, collector=None,
              poll_bytes: int = 0, emission_classes: bool = False, chunk_s: float = CHUNK_S,
              progress: Callable[[float, int], None] | None = None, fork: bool = False,
@@ -192,7 +206,9 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
         Run libsumo in a forked child (:func:`_run_forked`) while this process parses the
         output as it grows and first calls ``while_waiting`` (what comes after SUMO and does
         not need its results: loading the numba kernels). libsumo keeps the GIL while it
-        steps, so only a second process overlaps with it. Not with a ``collector``.
+        steps, so only a second process overlaps with it. Not with a ``collector``. A child
+        the program started earlier with this very session (:mod:`.prelaunch`) is adopted
+        instead of forking a new one.
     while_waiting : callable, optional
         With ``fork``: called once while SUMO runs; an exception it raises is ignored (what
         it prepares is done again, and fails again, where it is needed).
@@ -202,19 +218,25 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
     InputError
         SUMO could not load or run the scenario (one line: file, item, SUMO's message).
     """
-    from sbeh_yield.traffic import netprep
+    from sbeh_yield.traffic import netprep, prelaunch
 
     err_log = work / "sumo.error.log"
-    args = [*args, *extra_args, "--no-warnings", "false", "--error-log", str(err_log),
-            "--log", str(work / "sumo.all.log")]
+    args = full_args(args, work, extra_args)
     netprep.sumo_home()
-    session = _Session(args, float(begin_s), float(end_s), float(chunk_s), end_early, detectors,
-                       emission_classes, err_log, work / "sumo.stderr", sources)
-    tables = records = None
+    session = _Session(args, float(begin_s), float(end_s), float(chunk_s), end_early,
+                       bump_lanes(detectors), emission_classes, err_log, work / "sumo.stderr",
+                       sources)
+    tables = records = started = None
     try:
         if fork and collector is None:
+            started = prelaunch.claim(session, work)
+            if started is None:
+                prelaunch.remember(session, work)
+            else:  # the same SUMO run, started earlier in its own folder: read it there
+                reader.path = started.work / Path(reader.path).relative_to(work)
+                err_log = started.work / err_log.relative_to(work)
             type_info, eclass, stats = _run_forked(session, reader, poll_bytes, progress,
-                                                   while_waiting)
+                                                   while_waiting, started)
         else:
             def chunk(t: float, type_info: dict) -> None:
                 if collector is None:
@@ -233,11 +255,14 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
         if tables is None:  # in process (or the child failed: the whole output is on disk)
             reader.poll(final=True)
             records = reader.result()
+        log = SumoLog.parse(_read_log(err_log))
     finally:
         if collector is not None:
             collector.close()
-    log = SumoLog.parse(_read_log(err_log))
+        if started is not None:
+            prelaunch.release(started)
     stats["sumo_warnings"], stats["sumo_errors"] = log.warnings, log.errors
+    stats["sumo_prelaunched"] = started is not None
     return SumoRun(records, tables, type_info, eclass, stats, log,
                    None if collector is None else collector.private_mb)
 
@@ -252,7 +277,7 @@ class _Session:
     end_s: float
     chunk_s: float
     end_early: bool
-    detectors: pd.DataFrame | None
+    bump_lanes: tuple[tuple[str, str], ...] | None  #: (bump_id, lane_id) of each detector
     emission_classes: bool
     err_log: Path
     stderr_file: Path
@@ -282,7 +307,7 @@ class _Session:
                 if self.end_early and libsumo.simulation.getMinExpectedNumber() <= 0:
                     break
             _update_types(libsumo, type_info)
-            stats = _accounting(libsumo, self.detectors)
+            stats = _accounting(libsumo, self.bump_lanes)
             if self.emission_classes:
                 eclass = {tid: libsumo.vehicletype.getEmissionClass(tid)
                           for tid in libsumo.vehicletype.getIDList()}
@@ -307,20 +332,15 @@ FORK_POLL_S = 0.05
 
 def _run_forked(session: _Session, reader, poll_bytes: int,
                 progress: Callable[[float, int], None] | None,
-                while_waiting: Callable[[], None] | None) -> tuple[dict, dict, dict]:
-    """:meth:`_Session.run` in a forked child; meanwhile ``while_waiting()``, then parse the
-    output as it grows. Raises what the child raised; a child that dies without a result
-    (killed, out of memory, a crash inside SUMO) is a RuntimeError with its exit code."""
-    import multiprocessing
-
-    ctx = multiprocessing.get_context("fork")
-    recv, send = ctx.Pipe(duplex=False)
-    sys.stdout.flush()
-    sys.stderr.flush()  # the child flushes the buffers it inherits when it ends
-    proc = ctx.Process(target=_session_child, args=(send, session), daemon=True,
-                       name="sbeh-yield-sumo")
-    proc.start()
-    send.close()
+                while_waiting: Callable[[], None] | None, started=None) -> tuple[dict, dict, dict]:
+    """:meth:`_Session.run` in a forked child (or the prelaunched one, ``started``); meanwhile
+    ``while_waiting()``, then parse the output as it grows. Raises what the child raised; a
+    child that dies without a result (killed, out of memory, a crash inside SUMO) is a
+    RuntimeError with its exit code."""
+    if started is not None:
+        proc, recv = started.proc, started.conn
+    else:
+        proc, recv = fork_session(session)
     try:
         if while_waiting is not None:
             try:
@@ -349,6 +369,45 @@ def _run_forked(session: _Session, reader, poll_bytes: int,
         if proc.is_alive():
             proc.kill()
         proc.join()
+
+
+def fork_session(session: _Session):
+    """``(process, receiving end)`` of a forked child running ``session`` (:func:`_session_child`)."""
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("fork")
+    recv, send = ctx.Pipe(duplex=False)
+    sys.stdout.flush()
+    sys.stderr.flush()  # the child flushes the buffers it inherits when it ends
+    proc = ctx.Process(target=_session_child, args=(send, session), daemon=True,
+                       name="sbeh-yield-sumo")
+    proc.start()
+    send.close()
+    return proc, recv
+
+
+def prelaunched_child(conn, record: dict, work: str) -> None:
+    """The SUMO child :mod:`.prelaunch` starts: the kept files into ``work``, then the kept session."""
+    from sbeh_yield import sumo as installed
+    from sbeh_yield.traffic.prelaunch import WORK
+
+    for name, text in record["files"].items():
+        Path(work, name).write_text(text.replace(WORK, work))
+    installed.sumo_home()
+    _session_child(conn, session_from_spec(record, Path(work)))
+
+
+def session_from_spec(record: dict, work: Path) -> _Session:
+    """The :class:`_Session` a kept launch describes (:func:`.prelaunch.spec`), in ``work``."""
+    from sbeh_yield.traffic.prelaunch import WORK
+
+    s = record["session"]
+    lanes = None if s["bump_lanes"] is None else tuple(map(tuple, s["bump_lanes"]))
+    return _Session([a.replace(WORK, str(work)) for a in record["args"]], s["begin_s"], s["end_s"],
+                    s["chunk_s"], s["end_early"], lanes, s["emission_classes"], work / s["err_log"],
+                    work / s["stderr_file"],
+                    Sources(tuple(Path(f) for f in s["sources"]),
+                            None if s["fallback"] is None else Path(s["fallback"])))
 
 
 def _session_child(conn, session: _Session) -> None:
@@ -386,7 +445,7 @@ def _from_sumo(err: BaseException) -> bool:
     return type(err).__module__.split(".")[0] == "libsumo"
 
 
-def _accounting(libsumo, detectors: pd.DataFrame | None) -> dict:
+def _accounting(libsumo, bump_lanes: Iterable[tuple[str, str]] | None) -> dict:
     """Vehicles loaded, inserted, left over, teleported; vehicles on each bump's lanes now."""
     def stat(key: str) -> int:
         return int(float(libsumo.simulation.getParameter("", f"stats.{key}")))
@@ -405,10 +464,9 @@ def _accounting(libsumo, detectors: pd.DataFrame | None) -> dict:
     out["vehicles_not_inserted"] = out["vehicles_loaded"] - out["vehicles_inserted"]
     out["vehicles_discarded"] = out["vehicles_not_inserted"] - out["vehicles_waiting_at_end"]
     on_bump: dict[str, int] = {}
-    if detectors is not None:
-        for d in detectors.itertuples():
-            on_bump[d.bump_id] = on_bump.get(d.bump_id, 0) + int(
-                libsumo.lane.getLastStepVehicleNumber(d.lane_id))
+    for bump_id, lane_id in bump_lanes or ():
+        on_bump[bump_id] = on_bump.get(bump_id, 0) + int(
+            libsumo.lane.getLastStepVehicleNumber(lane_id))
     out["vehicles_on_bump_lanes_at_end"] = on_bump
     return out
 

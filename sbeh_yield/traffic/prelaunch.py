@@ -1,0 +1,250 @@
+"""SUMO started at once: the last SUMO launch of the same run, again, while the run gets ready.
+
+Before ``sbeh-yield run`` can give SUMO its command line it spends about a second on Python,
+pandas, reading and checking the scenario and finding its prepared network in the cache (on
+a one-hour city scenario that is 5-9 % of the whole run). The program keeps the command line
+of its first SUMO launch, with the files it wrote for it (the detectors), per scenario folder
+and period, in the cache (``launch/<key>.json``). The next ``sbeh-yield run`` with the same key
+starts SUMO with that command line in a forked child straight after parsing its arguments
+(:func:`start`); the traffic layer adopts the child (:func:`claim`) only when
+
+- the command line it has just computed is the same, its scratch folder aside (so the same
+  seed, period, options, and the same content-addressed prepared network, routes and cleaned
+  configuration: their paths name their content),
+- the files it would write for SUMO have the same bytes, and
+- this process built, repaired or rewrote nothing in the cache (else SUMO may have read a file
+  before it was mended).
+
+Otherwise the child is killed and SUMO starts as usual. An adopted child is the SUMO run the
+layer would have started, started earlier: the results are the same (tested). The child dies
+with the program (``PR_SET_PDEATHSIG``; killed at exit when not adopted) and its scratch folder
+is removed. Off with ``SBEH_YIELD_PRELAUNCH=0``, under a pool or the collector, on one core,
+and outside the ``sbeh-yield`` program (:func:`arm`: tests and notebooks calling ``main`` do not
+fork).
+"""
+
+from __future__ import annotations
+
+import atexit
+import json
+import os
+import shutil
+import sys
+import tempfile
+from dataclasses import dataclass
+from pathlib import Path
+
+#: Environment variable: ``0`` turns prelaunching off.
+ENV = "SBEH_YIELD_PRELAUNCH"
+#: Stands for the scratch folder in a kept command line.
+WORK = "{work}"
+#: Format of the kept launch (older records are not used).
+VERSION = 1
+
+
+@dataclass
+class Started:
+    """A SUMO child started by :func:`start`: its process, the receiving end of its pipe, its
+    scratch folder and the launch record it runs."""
+
+    proc: object
+    conn: object
+    work: Path
+    record: dict
+
+
+@dataclass
+class _State:
+    armed: bool = False
+    key: str | None = None
+    started: Started | None = None
+    remembered: bool = False
+    outcome: str = "off"
+
+
+_STATE = _State()
+
+
+def arm() -> None:
+    """Allow prelaunching in this process (the ``sbeh-yield`` program does, before ``main``)."""
+    _STATE.armed = True
+
+
+def outcome() -> str:
+    """What happened to prelaunching in this process: ``off``, ``no record`` (nothing kept for
+    this key yet), ``started`` (not yet claimed), ``adopted``, or ``discarded: <why>``."""
+    return _STATE.outcome
+
+
+def launch_key(scenario_dir: str | Path, **choices) -> str:
+    """Key of a run's first SUMO launch: the scenario folder and the options that choose it."""
+    from sbeh_yield.hashing import text_digest
+
+    folder = Path(scenario_dir).resolve()
+    return text_digest(json.dumps({"v": VERSION, "scenario": str(folder), **choices},
+                                  sort_keys=True, default=str))[:32]
+
+
+def _record_path(key: str) -> Path:
+    from sbeh_yield.traffic import cache
+
+    return cache.root() / "launch" / f"{key}.json"
+
+
+def _usable() -> bool:
+    """Armed, not turned off, forking allowed (a second core, fork, this the only thread)."""
+    import threading
+
+    if not _STATE.armed or os.environ.get(ENV, "1") == "0":
+        return False
+    if os.environ.get("SBEH_YIELD_COLLECTOR") == "inline":
+        return False
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        cores = os.cpu_count() or 1
+    import multiprocessing
+
+    return (cores >= 2 and threading.active_count() == 1
+            and "fork" in multiprocessing.get_all_start_methods())
+
+
+def start(key: str, child) -> None:
+    """Start the SUMO launch kept for ``key`` in a forked child, if there is one and it may run.
+
+    ``child(conn, record, work)`` runs it there (:func:`sbeh_yield.traffic.driver.prelaunched_child`:
+    the kept files into the scratch folder ``work``, then the kept session, its messages on ``conn``).
+    """
+    _STATE.key = key if _STATE.armed else None
+    if not _usable():
+        return
+    try:
+        record = json.loads(_record_path(key).read_text())
+        if record.get("v") != VERSION:
+            raise ValueError("another format")
+    except (OSError, ValueError):
+        _STATE.outcome = "no record"
+        return
+    import multiprocessing
+
+    work = Path(tempfile.mkdtemp(prefix="sbeh-traffic-"))
+    ctx = multiprocessing.get_context("fork")
+    recv, send = ctx.Pipe(duplex=False)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    proc = ctx.Process(target=_in_child, args=(child, send, record, str(work)), daemon=True,
+                       name="sbeh-yield-sumo")
+    proc.start()
+    send.close()
+    _STATE.started = Started(proc, recv, work, record)
+    _STATE.outcome = "started"
+    atexit.register(_discard)
+
+
+def _in_child(child, conn, record: dict, work: str) -> None:
+    import signal
+
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # the parent kills it; no Python handler
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the parent, which ends it
+    _die_with_parent()
+    child(conn, record, work)
+
+
+def _die_with_parent() -> None:
+    """Linux: this process gets SIGKILL when its parent dies (no orphaned SUMO)."""
+    try:
+        import ctypes
+        import signal
+
+        ctypes.CDLL(None).prctl(1, int(signal.SIGKILL))  # PR_SET_PDEATHSIG
+    except (OSError, AttributeError):  # pragma: no cover - not Linux
+        pass
+
+
+def spec(session, work: Path) -> dict:
+    """A session as JSON, its scratch folder as :data:`WORK`."""
+    w = str(work)
+    rel = lambda p: str(Path(p).relative_to(work))  # noqa: E731
+    return {"args": [a.replace(w, WORK) for a in session.args],
+            "session": {"begin_s": session.begin_s, "end_s": session.end_s,
+                        "chunk_s": session.chunk_s, "end_early": session.end_early,
+                        "bump_lanes": None if session.bump_lanes is None else [list(p) for p in session.bump_lanes],
+                        "emission_classes": session.emission_classes,
+                        "err_log": rel(session.err_log), "stderr_file": rel(session.stderr_file),
+                        "sources": [str(f) for f in session.sources.sumo_files],
+                        "fallback": None if session.sources.fallback is None else str(session.sources.fallback)}}
+
+
+def _files(work: Path) -> dict[str, str]:
+    """The files the run wrote into its scratch folder for SUMO, the folder as :data:`WORK`."""
+    w = str(work)
+    return {p.name: p.read_text().replace(w, WORK) for p in sorted(Path(work).iterdir()) if p.is_file()}
+
+
+def claim(session, work: Path) -> Started | None:
+    """The prelaunched child if it runs exactly ``session`` with the files now in ``work`` (and
+    no cache entry was built or mended in this process); else it is killed and None."""
+    started = _STATE.started
+    if started is None:
+        return None
+    _STATE.started = None
+    from sbeh_yield.traffic import cache
+
+    rec = started.record
+    if cache.writes():
+        why = "the cache was written in this run"
+    elif {"args": rec["args"], "session": rec["session"]} != spec(session, work):
+        why = "another SUMO command line"
+    elif rec["files"] != _files(work):
+        why = "other detectors"
+    else:
+        _STATE.outcome = "adopted"
+        return started
+    _STATE.outcome = f"discarded: {why}"
+    _end(started)
+    return None
+
+
+def remember(session, work: Path) -> None:
+    """Keep the first SUMO launch of an armed run for its key (atomically; best effort)."""
+    if _STATE.key is None or _STATE.remembered:
+        return
+    _STATE.remembered = True
+    try:
+        record = {"v": VERSION, **spec(session, work), "files": _files(work)}
+        path = _record_path(_STATE.key)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
+        with os.fdopen(fd, "w") as fh:
+            json.dump(record, fh)
+        os.replace(tmp, path)
+    except (OSError, ValueError):
+        pass
+
+
+def _end(started: Started) -> None:
+    """Kill a child that is not used and remove its scratch folder."""
+    try:
+        if started.proc.is_alive():
+            started.proc.kill()
+        started.proc.join()
+        started.conn.close()
+    except (OSError, ValueError, AssertionError):
+        pass
+    shutil.rmtree(started.work, ignore_errors=True)
+
+
+def release(started: Started) -> None:
+    """After an adopted child's run: remove its scratch folder (its process has been joined)."""
+    shutil.rmtree(started.work, ignore_errors=True)
+
+
+def _discard() -> None:
+    """At exit: a child never claimed is ended."""
+    started, _STATE.started = _STATE.started, None
+    if started is not None:
+        _STATE.outcome = "discarded: not claimed"
+        _end(started)
+
+
+__all__ = ["WORK", "arm", "start", "spec", "claim", "release", "remember", "launch_key", "outcome", "Started", "ENV"]
