@@ -144,3 +144,40 @@ print("numba after:", "numba" in sys.modules)
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     assert out.returncode == 0, out.stderr[-2000:]
     assert "numba at fork: False" in out.stdout and "numba after: True" in out.stdout, out.stdout
+
+
+class _Child:
+    """A stand-in for the SUMO child's process: alive or already ended."""
+
+    exitcode = 0
+
+    def __init__(self, alive: bool):
+        self.alive = alive
+
+    def is_alive(self) -> bool:
+        return self.alive
+
+    def join(self):
+        pass
+
+    def kill(self):
+        self.alive = False
+
+
+@pytest.mark.parametrize("alive", [True, False])
+def test_the_waiting_work_runs_only_while_sumo_still_runs(tmp_path, alive):
+    """A prelaunched SUMO that has already ended leaves nothing to overlap: no warm-up (a period
+    without crossings then loads no harvest kernel); one still running gets it."""
+    import types
+
+    from sbeh_yield.traffic import prelaunch
+
+    recv, send = multiprocessing.Pipe(duplex=False)
+    send.send(("done", ({}, {}, {"vehicles_inserted": 0})))
+    send.close()
+    called = []
+    reader = types.SimpleNamespace(poll=lambda **kw: None, count=0)
+    started = prelaunch.Started(_Child(alive), recv, tmp_path, {})
+    out = driver._run_forked(None, reader, 0, None, lambda: called.append(True), started)
+    assert out == ({}, {}, {"vehicles_inserted": 0})
+    assert called == ([True] if alive else [])

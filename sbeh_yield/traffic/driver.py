@@ -30,7 +30,9 @@ definition and their depart time came; ``vehicles_loaded_ahead``: read ahead of 
 departure, not counted), ``vehicles_inserted``, ``vehicles_not_inserted`` (the
 difference: still waiting for a free place, ``vehicles_waiting_at_end``, or discarded by SUMO),
 ``vehicles_running_at_end``, ``teleports`` (and ``teleports_jam``/``_yield``/``_wrong_lane``),
-``end_s_reached`` (the SUMO time at the end), and per bump ``vehicles_on_bump_lanes_at_end``.
+``end_s_reached`` (the SUMO time at the end), per bump ``vehicles_on_bump_lanes_at_end``, and
+``sumo_prelaunched`` (the forked SUMO was the one the program started before the run was ready,
+:mod:`sbeh_yield.traffic.prelaunch`).
 """
 
 from __future__ import annotations
@@ -205,8 +207,10 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
     fork : bool
         Run libsumo in a forked child (:func:`_run_forked`) while this process parses the
         output as it grows and first calls ``while_waiting`` (what comes after SUMO and does
-        not need its results: loading the numba kernels). libsumo keeps the GIL while it
-        steps, so only a second process overlaps with it. Not with a ``collector``. A child
+        not need its results: loading the numba kernels; skipped when a prelaunched SUMO has
+        already ended: there is nothing to overlap, and a period without crossings then loads
+        no harvest kernel). libsumo keeps the GIL while it steps, so only a second process
+        overlaps with it. Not with a ``collector``. A child
         the program started earlier with this very session (:mod:`.prelaunch`) is adopted
         instead of forking a new one.
     while_waiting : callable, optional
@@ -342,7 +346,7 @@ def _run_forked(session: _Session, reader, poll_bytes: int,
     else:
         proc, recv = fork_session(session)
     try:
-        if while_waiting is not None:
+        if while_waiting is not None and proc.is_alive():  # nothing to overlap once SUMO is done
             try:
                 while_waiting()
             except Exception:  # only a head start: the real step does it again and says why
