@@ -111,3 +111,16 @@ def test_bad_input_with_a_prelaunched_sumo_is_one_line_and_leaves_nothing(tmp_pa
     assert len(lines) == 1 and "bumps.csv" in lines[0] and "Traceback" not in bad.stderr, bad.stderr
     assert not (tmp_path / "bad").exists() or not any((tmp_path / "bad").iterdir())
     _nothing_left(tmp_path)
+
+
+def test_the_cache_command_counts_and_clears_the_kept_launches(tmp_path, road):
+    assert _cli(tmp_path, road, "first").returncode == 0
+    env = dict(os.environ, SBEH_YIELD_CACHE=str(tmp_path / "cache"))
+    info = subprocess.run([sys.executable, "-m", "sbeh_yield", "cache", "--json"], capture_output=True, text=True, env=env)
+    assert json.loads(info.stdout)["kinds"]["launch"]["entries"] == 1
+    cleared = subprocess.run([sys.executable, "-m", "sbeh_yield", "cache", "--clear"], capture_output=True, text=True,
+                             env=env)
+    assert cleared.returncode == 0 and not list((tmp_path / "cache").glob("launch/*.json"))
+    second = _cli(tmp_path, road, "second")  # nothing kept: SUMO starts as usual, and is kept again
+    assert second.returncode == 0 and not _prelaunched(tmp_path, "second")
+    assert list((tmp_path / "cache").glob("launch/*.json"))

@@ -34,8 +34,10 @@ DIGESTS = "digests.json"
 LAYOUT = "verified-1"
 #: Environment variable overriding the cache root.
 ENV = "SBEH_YIELD_CACHE"
-#: Kinds of entries (subfolders of the root); ``clear`` removes only these.
+#: Kinds of entries (subfolders of the root); ``clear`` removes only these and :data:`LAUNCHES`.
 KINDS = ("net", "routes")
+#: Subfolder of the SUMO launches the program keeps (:mod:`sbeh_yield.traffic.prelaunch`): files.
+LAUNCHES = "launch"
 #: https://bford.info/cachedir/ : backup tools skip a folder holding this file.
 TAG_NAME = "CACHEDIR.TAG"
 TAG = "Signature: 8a477f597d28d172789f06886806bc55\n# sbeh-yield cache of prepared SUMO networks and routes\n"
@@ -248,17 +250,21 @@ def info(where: Path | None = None) -> dict:
         size = sum(f.stat().st_size for e in entries for f in e.rglob("*") if f.is_file())
         bad = [e.name for e in entries if damage(e) is not None]
         out["kinds"][kind] = {"entries": len(entries), "bytes": size, "damaged": bad}
+    kept = sorted((base / LAUNCHES).glob("*.json")) if (base / LAUNCHES).is_dir() else []
+    out["kinds"][LAUNCHES] = {"entries": len(kept), "bytes": sum(f.stat().st_size for f in kept), "damaged": []}
     return out
 
 
 def clear(where: Path | None = None) -> int:
-    """Remove every entry (the ``net`` and ``routes`` folders, nothing else); returns how many."""
+    """Remove every entry (the ``net`` and ``routes`` folders) and the kept SUMO launches
+    (``launch``, :mod:`.prelaunch`), nothing else; returns how many."""
     base = Path(where) if where is not None else root()
     n = 0
-    for kind in KINDS:
+    for kind in (*KINDS, LAUNCHES):
         folder = base / kind
         if folder.is_dir() and not folder.is_symlink():
-            n += sum(1 for p in folder.iterdir() if p.is_dir() and not p.name.startswith("."))
+            n += sum(1 for p in folder.iterdir() if not p.name.startswith(".")
+                     and (p.is_dir() if kind != LAUNCHES else p.suffix == ".json"))
             shutil.rmtree(folder)
     return n
 

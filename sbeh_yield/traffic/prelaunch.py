@@ -88,7 +88,7 @@ def launch_key(scenario_dir: str | Path, **choices) -> str:
 def _record_path(key: str) -> Path:
     from sbeh_yield.traffic import cache
 
-    return cache.root() / "launch" / f"{key}.json"
+    return cache.root() / cache.LAUNCHES / f"{key}.json"
 
 
 def _usable() -> bool:
