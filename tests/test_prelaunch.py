@@ -124,3 +124,21 @@ def test_the_cache_command_counts_and_clears_the_kept_launches(tmp_path, road):
     second = _cli(tmp_path, road, "second")  # nothing kept: SUMO starts as usual, and is kept again
     assert second.returncode == 0 and not _prelaunched(tmp_path, "second")
     assert list((tmp_path / "cache").glob("launch/*.json"))
+
+
+def test_a_pool_run_ends_the_prelaunched_sumo_at_once(tmp_path, road):
+    """A launch kept by a one-worker run of two seeds is started again for a pool run of them;
+    the pool runs every unit, so the child is ended when the pool starts, not at exit."""
+    first = _cli(tmp_path, road, "first", extra=("--seeds", "2", "--workers", "1"))
+    assert first.returncode == 0, first.stderr[-2000:]
+    env = dict(os.environ, SBEH_YIELD_CACHE=str(tmp_path / "cache"), TMPDIR=str(tmp_path / "tmp"))
+    env.pop("SBEH_YIELD_COLLECTOR", None)
+    pool = subprocess.run([sys.executable, "-m", "sbeh_yield", "run", str(road), "--out", str(tmp_path / "pool"),
+                           "--no-plots", "-v", "--seeds", "2", "--workers", "2"], capture_output=True, text=True, env=env)
+    assert pool.returncode == 0, pool.stderr[-2000:]
+    lines = pool.stderr.splitlines()
+    ended = [i for i, ln in enumerate(lines) if "SUMO prelaunched: discarded (a pool runs the units)" in ln]
+    units = [i for i, ln in enumerate(lines) if ln.lstrip("\r").startswith("[1/2]")]
+    assert ended and units and ended[0] < units[0], pool.stderr[-3000:]
+    _same_reports(tmp_path / "pool", tmp_path / "first")
+    _nothing_left(tmp_path)

@@ -154,6 +154,10 @@ class LocalEngine:
         import multiprocessing
         from concurrent.futures import ProcessPoolExecutor, as_completed  # 0.03 s: only for a pool
 
+        from sbeh_yield.traffic import prelaunch
+
+        prelaunch.discard("a pool runs the units")  # a SUMO started for this process would only take a core
+
         pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"),
                                    initializer=_init_pool_worker, initargs=(numba_threads(n),))
         try:

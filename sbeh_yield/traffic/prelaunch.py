@@ -27,10 +27,12 @@ from __future__ import annotations
 
 import atexit
 import json
+import logging
 import os
 import shutil
 import sys
 import tempfile
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -40,6 +42,8 @@ ENV = "SBEH_YIELD_PRELAUNCH"
 WORK = "{work}"
 #: Format of the kept launch (older records are not used).
 VERSION = 1
+
+log = logging.getLogger(__name__)
 
 
 @dataclass
@@ -51,6 +55,7 @@ class Started:
     conn: object
     work: Path
     record: dict
+    t0: float = 0.0  #: time.monotonic() at the start
 
 
 @dataclass
@@ -136,7 +141,7 @@ def start(key: str, child) -> None:
                        name="sbeh-yield-sumo")
     proc.start()
     send.close()
-    _STATE.started = Started(proc, recv, work, record)
+    _STATE.started = Started(proc, recv, work, record, time.monotonic())
     _STATE.outcome = "started"
     atexit.register(_discard)
 
@@ -199,8 +204,11 @@ def claim(session, work: Path) -> Started | None:
         why = "other detectors"
     else:
         _STATE.outcome = "adopted"
+        log.info("SUMO prelaunched: adopted (it started %s s before the run was ready)",
+                 f"{_age_s(started):.2f}")
         return started
     _STATE.outcome = f"discarded: {why}"
+    log.info("SUMO prelaunched: discarded (%s)", why)
     _end(started)
     return None
 
@@ -239,12 +247,22 @@ def release(started: Started) -> None:
     shutil.rmtree(started.work, ignore_errors=True)
 
 
-def _discard() -> None:
-    """At exit: a child never claimed is ended."""
+def discard(why: str = "not claimed") -> None:
+    """End a child not claimed (yet): at exit, or once the run knows no SUMO runs in this process."""
     started, _STATE.started = _STATE.started, None
     if started is not None:
-        _STATE.outcome = "discarded: not claimed"
+        _STATE.outcome = f"discarded: {why}"
+        log.info("SUMO prelaunched: discarded (%s)", why)
         _end(started)
 
 
-__all__ = ["WORK", "arm", "start", "spec", "claim", "release", "remember", "launch_key", "outcome", "Started", "ENV"]
+def _age_s(started: Started) -> float:
+    """Seconds since the child was started."""
+    return time.monotonic() - started.t0
+
+
+def _discard() -> None:
+    discard()
+
+
+__all__ = ["WORK", "arm", "start", "spec", "claim", "discard", "release", "remember", "launch_key", "outcome", "Started", "ENV"]
