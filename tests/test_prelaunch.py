@@ -69,6 +69,7 @@ def test_another_period_or_seed_is_not_the_kept_launch(tmp_path, road):
     assert other.returncode == 0, other.stderr[-2000:]
     assert not _prelaunched(tmp_path, "other")
     again = _cli(tmp_path, road, "again", extra=("--end-s", "200"))
+    assert again.returncode == 0, again.stderr[-2000:]
     assert _prelaunched(tmp_path, "again")
     _same_reports(tmp_path / "other", tmp_path / "again")
     _nothing_left(tmp_path)
@@ -85,6 +86,7 @@ def test_an_edited_bump_file_discards_the_prelaunched_sumo(tmp_path, road):
     assert second.returncode == 0, second.stderr[-2000:]
     assert not _prelaunched(tmp_path, "second")
     plain = _cli(tmp_path, road, "plain", prelaunch=False)
+    assert plain.returncode == 0, plain.stderr[-2000:]
     _same_reports(tmp_path / "second", tmp_path / "plain")
     _nothing_left(tmp_path)
 

@@ -210,9 +210,8 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
         not need its results: loading the numba kernels; skipped when a prelaunched SUMO has
         already ended: there is nothing to overlap, and a period without crossings then loads
         no harvest kernel). libsumo keeps the GIL while it steps, so only a second process
-        overlaps with it. Not with a ``collector``. A child
-        the program started earlier with this very session (:mod:`.prelaunch`) is adopted
-        instead of forking a new one.
+        overlaps with it. Not with a ``collector``. A child the program started earlier with
+        this very session (:mod:`.prelaunch`) is adopted instead of forking a new one.
     while_waiting : callable, optional
         With ``fork``: called once while SUMO runs; an exception it raises is ignored (what
         it prepares is done again, and fails again, where it is needed).
@@ -233,9 +232,10 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
     tables = records = started = None
     try:
         if fork and collector is None:
-            started = prelaunch.claim(session, work)
+            spec = session_spec(session, work)
+            started = prelaunch.claim(spec, work)
             if started is None:
-                prelaunch.remember(session, work)
+                prelaunch.remember(spec, work)
             else:  # the same SUMO run, started earlier in its own folder: read it there
                 reader.path = started.work / Path(reader.path).relative_to(work)
                 err_log = started.work / err_log.relative_to(work)
@@ -390,6 +390,53 @@ def fork_session(session: _Session):
     return proc, recv
 
 
+def fork_is_safe() -> bool:
+    """True with a second core, the fork start method, and this the only Python thread."""
+    import multiprocessing
+    import threading
+
+    return ((os.cpu_count() or 1) >= 2 and threading.active_count() == 1
+            and threading.current_thread() is threading.main_thread()
+            and "fork" in multiprocessing.get_all_start_methods())
+
+
+def may_fork_sumo(safe: Callable[[], bool] = fork_is_safe) -> bool:
+    """Whether SUMO may step in a forked child here: fork is safe (``safe()``) and this is not
+    a pool worker (``SBEH_YIELD_COLLECTOR=inline``, or a daemonic process, which cannot fork
+    one of its own)."""
+    import multiprocessing
+
+    return (os.environ.get("SBEH_YIELD_COLLECTOR") != "inline"
+            and not multiprocessing.current_process().daemon and safe())
+
+
+def prelaunch_sumo(key: str) -> None:
+    """Start the SUMO launch the program kept for ``key`` now, where SUMO may fork
+    (:mod:`.prelaunch`)."""
+    from sbeh_yield.traffic import prelaunch
+
+    if may_fork_sumo():
+        prelaunch.start(key, prelaunched_child)
+
+
+def session_spec(session: _Session, work: Path) -> dict:
+    """A session as JSON, its scratch folder ``work`` as :data:`.prelaunch.WORK` (the inverse
+    of :func:`session_from_spec`)."""
+    from sbeh_yield.traffic.prelaunch import WORK
+
+    w = str(work)
+    s = session
+    return {"args": [a.replace(w, WORK) for a in s.args],
+            "session": {"begin_s": s.begin_s, "end_s": s.end_s, "chunk_s": s.chunk_s,
+                        "end_early": s.end_early,
+                        "bump_lanes": None if s.bump_lanes is None else [list(p) for p in s.bump_lanes],
+                        "emission_classes": s.emission_classes,
+                        "err_log": str(s.err_log.relative_to(work)),
+                        "stderr_file": str(s.stderr_file.relative_to(work)),
+                        "sources": [str(f) for f in s.sources.sumo_files],
+                        "fallback": None if s.sources.fallback is None else str(s.sources.fallback)}}
+
+
 def prelaunched_child(conn, record: dict, work: str) -> None:
     """The SUMO child :mod:`.prelaunch` starts: the kept files into ``work``, then the kept session."""
     from sbeh_yield import sumo as installed
@@ -402,7 +449,7 @@ def prelaunched_child(conn, record: dict, work: str) -> None:
 
 
 def session_from_spec(record: dict, work: Path) -> _Session:
-    """The :class:`_Session` a kept launch describes (:func:`.prelaunch.spec`), in ``work``."""
+    """The :class:`_Session` a kept launch describes (:func:`session_spec`), in ``work``."""
     from sbeh_yield.traffic.prelaunch import WORK
 
     s = record["session"]
@@ -584,4 +631,4 @@ def locate(ident: str, files: Iterable[Path], mention: bool = False) -> Path | N
     return None
 
 
-__all__ = ["run_sumo", "SumoRun", "SumoLog", "Sources", "sumo_error", "locate", "CHUNK_S"]
+__all__ = ["run_sumo", "fork_is_safe", "may_fork_sumo", "prelaunch_sumo", "session_spec", "SumoRun", "SumoLog", "Sources", "sumo_error", "locate", "CHUNK_S"]

@@ -315,23 +315,18 @@ class _ForkCollector:
 
 
 def _fork_sumo() -> bool:
-    """Whether libsumo steps in a forked child (:data:`FORK_SUMO`, fork is safe, not inside
-    a pool worker: ``SBEH_YIELD_COLLECTOR=inline`` or a daemonic process, which cannot fork
-    one of its own)."""
-    import multiprocessing
+    """Whether libsumo steps in a forked child (:data:`FORK_SUMO` and
+    :func:`sbeh_yield.traffic.driver.may_fork_sumo`, with this module's :func:`_fork_is_safe`)."""
+    from sbeh_yield.traffic.driver import may_fork_sumo
 
-    return (FORK_SUMO and os.environ.get("SBEH_YIELD_COLLECTOR") != "inline"
-            and not multiprocessing.current_process().daemon and _fork_is_safe())
+    return FORK_SUMO and may_fork_sumo(_fork_is_safe)
 
 
 def _fork_is_safe() -> bool:
-    """True with a second core, the fork start method, and this the only Python thread."""
-    import multiprocessing
-    import threading
+    """:func:`sbeh_yield.traffic.driver.fork_is_safe` (here, so that tests can replace it)."""
+    from sbeh_yield.traffic.driver import fork_is_safe
 
-    return ((os.cpu_count() or 1) >= 2 and threading.active_count() == 1
-            and threading.current_thread() is threading.main_thread()
-            and "fork" in multiprocessing.get_all_start_methods())
+    return fork_is_safe()
 
 
 def _private_mb() -> float | None:

@@ -64,7 +64,6 @@ class _State:
     key: str | None = None
     started: Started | None = None
     remembered: bool = False
-    outcome: str = "off"
 
 
 _STATE = _State()
@@ -73,12 +72,6 @@ _STATE = _State()
 def arm() -> None:
     """Allow prelaunching in this process (the ``sbeh-yield`` program does, before ``main``)."""
     _STATE.armed = True
-
-
-def outcome() -> str:
-    """What happened to prelaunching in this process: ``off``, ``no record`` (nothing kept for
-    this key yet), ``started`` (not yet claimed), ``adopted``, or ``discarded: <why>``."""
-    return _STATE.outcome
 
 
 def launch_key(scenario_dir: str | Path, **choices) -> str:
@@ -97,21 +90,9 @@ def _record_path(key: str) -> Path:
 
 
 def _usable() -> bool:
-    """Armed, not turned off, forking allowed (a second core, fork, this the only thread)."""
-    import threading
-
-    if not _STATE.armed or os.environ.get(ENV, "1") == "0":
-        return False
-    if os.environ.get("SBEH_YIELD_COLLECTOR") == "inline":
-        return False
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except AttributeError:  # pragma: no cover - not Linux
-        cores = os.cpu_count() or 1
-    import multiprocessing
-
-    return (cores >= 2 and threading.active_count() == 1
-            and "fork" in multiprocessing.get_all_start_methods())
+    """Armed and not turned off (whether this process may fork SUMO at all, the caller asks:
+    :func:`sbeh_yield.traffic.driver.prelaunch_sumo`)."""
+    return _STATE.armed and os.environ.get(ENV, "1") != "0"
 
 
 def start(key: str, child) -> None:
@@ -128,7 +109,6 @@ def start(key: str, child) -> None:
         if record.get("v") != VERSION:
             raise ValueError("another format")
     except (OSError, ValueError):
-        _STATE.outcome = "no record"
         return
     import multiprocessing
 
@@ -142,7 +122,6 @@ def start(key: str, child) -> None:
     proc.start()
     send.close()
     _STATE.started = Started(proc, recv, work, record, time.monotonic())
-    _STATE.outcome = "started"
     atexit.register(_discard)
 
 
@@ -166,29 +145,16 @@ def _die_with_parent() -> None:
         pass
 
 
-def spec(session, work: Path) -> dict:
-    """A session as JSON, its scratch folder as :data:`WORK`."""
-    w = str(work)
-    rel = lambda p: str(Path(p).relative_to(work))  # noqa: E731
-    return {"args": [a.replace(w, WORK) for a in session.args],
-            "session": {"begin_s": session.begin_s, "end_s": session.end_s,
-                        "chunk_s": session.chunk_s, "end_early": session.end_early,
-                        "bump_lanes": None if session.bump_lanes is None else [list(p) for p in session.bump_lanes],
-                        "emission_classes": session.emission_classes,
-                        "err_log": rel(session.err_log), "stderr_file": rel(session.stderr_file),
-                        "sources": [str(f) for f in session.sources.sumo_files],
-                        "fallback": None if session.sources.fallback is None else str(session.sources.fallback)}}
-
-
 def _files(work: Path) -> dict[str, str]:
     """The files the run wrote into its scratch folder for SUMO, the folder as :data:`WORK`."""
     w = str(work)
     return {p.name: p.read_text().replace(w, WORK) for p in sorted(Path(work).iterdir()) if p.is_file()}
 
 
-def claim(session, work: Path) -> Started | None:
-    """The prelaunched child if it runs exactly ``session`` with the files now in ``work`` (and
-    no cache entry was built or mended in this process); else it is killed and None."""
+def claim(spec: dict, work: Path) -> Started | None:
+    """The prelaunched child if it runs exactly the session ``spec`` describes
+    (:func:`sbeh_yield.traffic.driver.session_spec`) with the files now in ``work`` (and no cache
+    entry was built or mended in this process); else it is killed and None."""
     started = _STATE.started
     if started is None:
         return None
@@ -198,28 +164,27 @@ def claim(session, work: Path) -> Started | None:
     rec = started.record
     if cache.writes():
         why = "the cache was written in this run"
-    elif {"args": rec["args"], "session": rec["session"]} != spec(session, work):
+    elif {"args": rec["args"], "session": rec["session"]} != spec:
         why = "another SUMO command line"
     elif rec["files"] != _files(work):
         why = "other detectors"
     else:
-        _STATE.outcome = "adopted"
         log.info("SUMO prelaunched: adopted (it started %s s before the run was ready)",
                  f"{_age_s(started):.2f}")
         return started
-    _STATE.outcome = f"discarded: {why}"
     log.info("SUMO prelaunched: discarded (%s)", why)
     _end(started)
     return None
 
 
-def remember(session, work: Path) -> None:
-    """Keep the first SUMO launch of an armed run for its key (atomically; best effort)."""
+def remember(spec: dict, work: Path) -> None:
+    """Keep the first SUMO launch of an armed run (its session ``spec`` and the files in
+    ``work``) for its key (atomically; best effort)."""
     if _STATE.key is None or _STATE.remembered:
         return
     _STATE.remembered = True
     try:
-        record = {"v": VERSION, **spec(session, work), "files": _files(work)}
+        record = {"v": VERSION, **spec, "files": _files(work)}
         path = _record_path(_STATE.key)
         path.parent.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", dir=path.parent)
@@ -255,7 +220,6 @@ def discard(why: str = "not claimed") -> None:
     """End a child not claimed (yet): at exit, or once the run knows no SUMO runs in this process."""
     started, _STATE.started = _STATE.started, None
     if started is not None:
-        _STATE.outcome = f"discarded: {why}"
         log.info("SUMO prelaunched: discarded (%s)", why)
         _end(started)
 
@@ -269,4 +233,4 @@ def _discard() -> None:
     discard()
 
 
-__all__ = ["WORK", "arm", "start", "spec", "claim", "discard", "release", "remember", "launch_key", "outcome", "Started", "ENV"]
+__all__ = ["WORK", "arm", "start", "claim", "discard", "release", "remember", "launch_key", "Started", "ENV"]
