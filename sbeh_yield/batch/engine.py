@@ -22,6 +22,7 @@ from __future__ import annotations
 import contextlib
 import os
 import socket
+import sys
 import threading
 import time
 from typing import Callable, Iterator
@@ -79,9 +80,9 @@ def execute(work: Callable, unit: Unit, threads: int | None = None, progress: Ca
 
 
 def _numba_threads_now() -> int:
-    import numba
-
-    return int(numba.get_num_threads())
+    """numba's thread count here; 0 if numba was never loaded (no kernel ran: an empty period)."""
+    numba = sys.modules.get("numba")
+    return int(numba.get_num_threads()) if numba is not None else 0
 
 
 def _init_pool_worker(threads: int) -> None:

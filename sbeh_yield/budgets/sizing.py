@@ -14,28 +14,33 @@ self-discharge (applied to the usable energy), ``eta_c``/``eta_d`` the charge an
 efficiencies. Limits apply at the end of the hour (hourly resolution): above the usable
 capacity ``U = depth_of_discharge * capacity_wh`` the excess is spilled (``(e - U) / eta_c``
 of harvest wasted); below zero the load is short by ``-e * eta_d`` [Wh at the device] and the
-hour is a loss-of-load hour. See :func:`storage_step`.
+hour is a loss-of-load hour. See :func:`sbeh_yield.budgets.storage.storage_step`; the model runs
+on numpy arrays, every (seed, bump, device) series of a run side by side (no numba: a run or an
+API call that only sizes does not pay numba's start).
 
 Steady state (the simulated days repeated day after day)
 --------------------------------------------------------
 The simulated hours (one day or several) are taken to repeat indefinitely. The verdict and the
 loss-of-load figures refer to the periodic steady state of that repetition: the stored energy
-``E*`` at the start of a period that returns to itself after the period. The period map
-``F(E0) = E(end of period)`` is non-decreasing with slope <= 1 (each step is), so
-``F(E) - E`` is non-increasing and ``E*`` is found by bisection on ``[0, U]``
-(:func:`steady_start_wh`, to 1e-12 U; the largest fixed point if several). This is what an
-N-day warm-up converges to, without choosing N: a marginal device may need months to drain a
-full battery. For the plots, :func:`trace_storage` also runs the battery from full over
-``repeat_days`` days of repetitions (an installation with a charged battery), and the sizing
-reports ``days_to_first_loss_of_load`` on that trace.
+``E*`` at the start of a period that returns to itself after the period. Each hour is a
+clipped affine map of ``E`` with slope ``r``, and so is one period's map ``F(E0) = E(end of
+period) = min(max(r^n E0 + B, lo), hi)`` (:mod:`sbeh_yield.budgets.storage` composes it in one
+pass), so ``E*`` is in closed form: ``clip(B / (1 - r^n), lo, hi)`` with self-discharge, and
+without it the largest fixed point, ``hi`` if ``B >= 0`` else ``lo`` (before, a bisection on
+``[0, U]`` to 1e-12 U found the same point; ``tests/test_storage.py`` keeps it as the reference).
+This is what an N-day warm-up converges to, without choosing N: a marginal device may need
+months to drain a full battery. For the plots, :func:`trace_storage` also runs the battery from
+full over ``repeat_days`` days of repetitions (an installation with a charged battery), and the
+sizing reports ``days_to_first_loss_of_load`` on that trace.
 
 Smallest battery
 ----------------
 The steady-state loss-of-load hours do not increase with the capacity (``F`` grows with the
 capacity, so does its largest fixed point, and the orbit from a higher start stays higher
 hour by hour), so the smallest nominal capacity with no loss of load is found by bisection to
-``rel_tol``; the value returned is the upper end of the final bracket, a capacity that was
-simulated and gave zero loss of load. A device whose need exceeds what storage can return of
+``rel_tol`` (the bisections of all series run side by side: :func:`minimum_capacities_wh`);
+the value returned is the upper end of the final bracket, a capacity that was simulated and
+gave zero loss of load. A device whose need exceeds what storage can return of
 the harvest (``eta_c * eta_d * harvest <= load``) cannot run on any battery (``inf``). Without
 self-discharge the result equals the closed form: the largest drop of the cumulative net
 energy ``eta_c h - l / eta_d`` over two periods back to back, divided by the depth of
@@ -53,16 +58,14 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Iterable, Mapping
 
-import numba
 import numpy as np
 import pandas as pd
 
-from sbeh_yield import startup
+from sbeh_yield.budgets import storage
+from sbeh_yield.budgets.storage import simulate_storage, steady_start_wh, storage_step  # noqa: F401 (re-exported)
 from sbeh_yield.errors import InputError
 from sbeh_yield.paths import data_dir
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
-
-startup.numba_loaded()  # the program: numba's first use without SciPy's import (startup.py)
 
 HOURS_PER_MONTH = 730.5  # 365.25 d * 24 h / 12
 
@@ -243,71 +246,7 @@ def _hours(t: dict, path: Path, where: str, sources: dict) -> tuple[int, int]:
     return int(v[0]), int(v[1])
 
 
-# --- the storage model -----------------------------------------------------------------------
-
-@numba.njit(cache=True)
-def storage_step(stored_wh, harvest_wh, load_wh, usable_wh, charge_eff, discharge_eff, retention):
-    """One hour of storage. Returns ``(stored_wh, shortfall_wh, spilled_wh)``.
-
-    ``stored_wh``: usable energy in the battery at the start of the hour [Wh] (0 = at the
-    depth-of-discharge floor); ``harvest_wh`` into the charger and ``load_wh`` at the device
-    over the hour [Wh]; ``usable_wh`` the usable capacity [Wh]; efficiencies [-];
-    ``retention`` the fraction of stored energy kept over the hour [-]. The shortfall is load
-    not served [Wh at the device]; the spill is harvest that did not fit [Wh at the charger].
-    """
-    e = stored_wh * retention + charge_eff * harvest_wh - load_wh / discharge_eff
-    if e > usable_wh:
-        return usable_wh, 0.0, (e - usable_wh) / charge_eff
-    if e < 0.0:
-        return 0.0, -e * discharge_eff, 0.0
-    return e, 0.0, 0.0
-
-
-@numba.njit(cache=True)
-def simulate_storage(harvest_wh, load_wh, usable_wh, charge_eff, discharge_eff, retention,
-                     initial_wh):
-    """Run :func:`storage_step` over the hours; returns arrays stored, shortfall, spilled [Wh]."""
-    n = harvest_wh.shape[0]
-    stored = np.empty(n)
-    shortfall = np.empty(n)
-    spilled = np.empty(n)
-    e = initial_wh
-    for i in range(n):
-        e, s, p = storage_step(e, harvest_wh[i], load_wh[i], usable_wh, charge_eff,
-                               discharge_eff, retention)
-        stored[i] = e
-        shortfall[i] = s
-        spilled[i] = p
-    return stored, shortfall, spilled
-
-
-@numba.njit(cache=True)
-def _period_end(harvest_wh, load_wh, usable_wh, charge_eff, discharge_eff, retention, initial_wh):
-    e = initial_wh
-    for i in range(harvest_wh.shape[0]):
-        e = storage_step(e, harvest_wh[i], load_wh[i], usable_wh, charge_eff, discharge_eff,
-                         retention)[0]
-    return e
-
-
-@numba.njit(cache=True)
-def steady_start_wh(harvest_wh, load_wh, usable_wh, charge_eff, discharge_eff, retention):
-    """Stored energy [Wh] at the start of the periodic steady state (bisection, 1e-12 U).
-
-    ``F(E) - E`` (``F`` = stored energy after one period from ``E``) is non-increasing, >= 0 at
-    0 and <= 0 at ``usable_wh``; the bisection keeps ``F(lo) >= lo`` and returns ``lo``.
-    """
-    lo = 0.0
-    hi = usable_wh
-    while hi - lo > 1e-12 * usable_wh:
-        mid = 0.5 * (lo + hi)
-        if _period_end(harvest_wh, load_wh, usable_wh, charge_eff, discharge_eff, retention,
-                       mid) >= mid:
-            lo = mid
-        else:
-            hi = mid
-    return lo
-
+# --- the storage model (arrays: sbeh_yield.budgets.storage) ---------------------------------
 
 @dataclass(frozen=True)
 class StorageRun:
@@ -324,22 +263,38 @@ class StorageRun:
         return int(np.count_nonzero(self.shortfall_wh > 0.0))
 
 
+def _terms(harvest_wh, load_wh, battery: Battery) -> tuple[np.ndarray, np.ndarray]:
+    """``eta_c h`` and ``l / eta_d`` [Wh] as ``(B, n)`` arrays."""
+    h = np.atleast_2d(np.asarray(harvest_wh, dtype=float))
+    l = np.atleast_2d(np.asarray(load_wh, dtype=float))
+    return battery.charge_efficiency * h, l / battery.discharge_efficiency
+
+
+def steady_runs(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: Battery,
+                usable_wh=None) -> tuple[np.ndarray, tuple[np.ndarray, np.ndarray, np.ndarray]]:
+    """One period of each series' periodic steady state: ``initial_wh (B,)`` and ``(stored_wh,
+    shortfall_wh, spilled_wh)``, each ``(B, n)`` [Wh]; ``usable_wh`` (scalar or ``(B,)``)
+    defaults to the battery's."""
+    charge, draw = _terms(harvest_wh, load_wh, battery)
+    usable = battery.usable_wh if usable_wh is None else np.asarray(usable_wh, dtype=float)
+    r = battery.hourly_retention
+    e0 = storage.largest_fixed_point(*storage.period_map(charge, draw, usable, r))
+    raw = storage.raw_energies(charge, draw, usable, r, e0)
+    return e0, storage.settle(raw, np.reshape(usable, (-1, 1)), battery.charge_efficiency,
+                              battery.discharge_efficiency)
+
+
 def _simulate(harvest_wh, load_wh, battery: Battery, initial_wh: float) -> StorageRun:
-    h = np.ascontiguousarray(harvest_wh, dtype=float)
-    l = np.ascontiguousarray(load_wh, dtype=float)
-    stored, short, spill = simulate_storage(h, l, battery.usable_wh, battery.charge_efficiency,
-                                            battery.discharge_efficiency,
+    stored, short, spill = simulate_storage(harvest_wh, load_wh, battery.usable_wh,
+                                            battery.charge_efficiency, battery.discharge_efficiency,
                                             battery.hourly_retention, float(initial_wh))
     return StorageRun(stored, short, spill, float(initial_wh))
 
 
 def run_storage(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: Battery) -> StorageRun:
     """One period of the periodic steady state of ``battery`` under the hourly series."""
-    h = np.ascontiguousarray(harvest_wh, dtype=float)
-    l = np.ascontiguousarray(load_wh, dtype=float)
-    e0 = steady_start_wh(h, l, battery.usable_wh, battery.charge_efficiency,
-                         battery.discharge_efficiency, battery.hourly_retention)
-    return _simulate(h, l, battery, e0)
+    e0, (stored, short, spill) = steady_runs(harvest_wh, load_wh, battery)
+    return StorageRun(stored[0], short[0], spill[0], float(e0[0]))
 
 
 def repetitions_for(hours: int, repeat_days: float) -> int:
@@ -356,9 +311,13 @@ def trace_storage(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: Battery,
 
 def can_balance(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: Battery) -> bool:
     """Whether storage can return the load over the series: eta_c eta_d sum(h) > sum(l)."""
-    load = float(np.sum(load_wh))
-    return load == 0.0 or battery.charge_efficiency * battery.discharge_efficiency * \
-        float(np.sum(harvest_wh)) > load
+    return bool(_can_balance(np.atleast_2d(harvest_wh), np.atleast_2d(load_wh), battery)[0])
+
+
+def _can_balance(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: Battery) -> np.ndarray:
+    load = np.sum(load_wh, axis=1)
+    return (load == 0.0) | (battery.charge_efficiency * battery.discharge_efficiency *
+                            np.sum(harvest_wh, axis=1) > load)
 
 
 def minimum_capacity_wh(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: Battery,
@@ -368,30 +327,47 @@ def minimum_capacity_wh(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: Ba
     ``inf`` if the harvest cannot cover the load on any battery. The result is the upper end
     of the final bracket: a capacity that was simulated and gave zero loss of load.
     """
-    def lol(capacity: float) -> int:
-        return run_storage(harvest_wh, load_wh, battery.with_capacity(capacity)).loss_of_load_hours
+    return float(minimum_capacities_wh(harvest_wh, load_wh, battery, rel_tol)[0])
 
-    if not can_balance(harvest_wh, load_wh, battery):
-        return math.inf
-    if lol(0.0) == 0:
-        return 0.0
+
+def minimum_capacities_wh(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: Battery,
+                          rel_tol: float = 1e-4) -> np.ndarray:
+    """:func:`minimum_capacity_wh` of each ``(B, n)`` series, ``(B,)`` [Wh]: the bisections
+    run side by side (each row's sequence of capacities is the one it would have alone)."""
+    h = np.atleast_2d(np.asarray(harvest_wh, dtype=float))
+    l = np.atleast_2d(np.asarray(load_wh, dtype=float))
+
+    def lossless(rows: np.ndarray, capacity_wh: np.ndarray) -> np.ndarray:
+        short = steady_runs(h[rows], l[rows], battery, capacity_wh * battery.depth_of_discharge)[1][1]
+        return ~np.any(short > 0.0, axis=1)
+
+    out = np.full(len(h), math.inf)
+    every = np.arange(len(h))
+    at_zero = _can_balance(h, l, battery) & lossless(every, np.zeros(len(h)))
+    out[at_zero] = 0.0
     # a battery that holds the whole series' load is a natural first upper bound
-    hi = max(float(np.sum(load_wh)) / (battery.depth_of_discharge * battery.discharge_efficiency),
-             1e-9)
-    for _ in range(60):
-        if lol(hi) == 0:
+    hi = np.maximum(np.sum(l, axis=1) / (battery.depth_of_discharge * battery.discharge_efficiency), 1e-9)
+    pending = _can_balance(h, l, battery) & ~at_zero
+    found = np.zeros(len(h), dtype=bool)
+    for _ in range(60):  # doubling; rows still pending after it: self-discharge eats the surplus
+        rows = np.flatnonzero(pending)
+        if not len(rows):
             break
-        hi *= 2.0
-    else:
-        return math.inf  # self-discharge eats the surplus at any size
-    lo = 0.0
-    while hi - lo > rel_tol * hi:
-        mid = 0.5 * (lo + hi)
-        if lol(mid) == 0:
-            hi = mid
-        else:
-            lo = mid
-    return hi
+        ok = lossless(rows, hi[rows])
+        found[rows[ok]] = True
+        pending[rows[ok]] = False
+        hi[rows[~ok]] *= 2.0
+    lo = np.zeros(len(h))
+    while True:
+        rows = np.flatnonzero(found & (hi - lo > rel_tol * hi))
+        if not len(rows):
+            break
+        mid = 0.5 * (lo[rows] + hi[rows])
+        ok = lossless(rows, mid)
+        hi[rows[ok]] = mid[ok]
+        lo[rows[~ok]] = mid[~ok]
+    out[found] = hi[found]
+    return out
 
 
 def autonomy_days(battery: Battery, device_wh_per_day: float) -> float:
@@ -463,67 +439,100 @@ def size_devices(hourly: pd.DataFrame, devices: Mapping[str, Device] | Iterable[
     if missing:
         raise InputError(f"missing column(s) {', '.join(missing)}", field="hourly")
     devs = list(devices.values()) if isinstance(devices, Mapping) else list(devices)
-    rows, traces = [], []
+    series = []  # (seed, bump, device, hourly rows of the (seed, bump)), in the tables' order
     for (seed, bump), g in hourly.sort_values(["seed", "bump_id", "day", "hour"]).groupby(
             ["seed", "bump_id"], sort=True):
-        harvest = g["energy_delivered_wh"].to_numpy(dtype=float)
-        hours = g["hour"].to_numpy()
-        duration = g["duration_s"].to_numpy(dtype=float)
-        reps = repetitions_for(len(g), repeat_days)
-        for dev in devs:
-            load = dev.load_wh(hours, duration)
-            row, trace = _size_one(harvest, load, duration, battery, reps, rel_tol)
-            rows.append({"seed": int(seed), "bump_id": str(bump), "device": dev.key, **row})
-            trace.insert(0, "seed", int(seed))
-            trace.insert(1, "bump_id", str(bump))
-            trace.insert(2, "device", dev.key)
-            trace.insert(3, "verdict", row["verdict"])
-            trace.insert(6, "day", np.tile(g["day"].to_numpy(), reps))
-            trace.insert(7, "hour", np.tile(hours, reps))
-            traces.append(trace)
+        series.extend((int(seed), str(bump), dev, g) for dev in devs)
+    by_length: dict[int, list[int]] = {}
+    for i, (_, _, _, g) in enumerate(series):
+        by_length.setdefault(len(g), []).append(i)
+    rows, traces = [None] * len(series), []
+    for n, members in by_length.items():  # one batch per series length (usually one)
+        batch_rows, trace = _size_batch([series[i] for i in members], battery,
+                                        repetitions_for(n, repeat_days), rel_tol)
+        for i, row in zip(members, batch_rows):
+            rows[i] = row
+        trace.insert(0, "_series", np.repeat(members, len(trace) // len(members)))
+        traces.append(trace)
     sizing = pd.DataFrame(rows)
-    soc = pd.concat(traces, ignore_index=True) if traces else pd.DataFrame()
-    return sizing, soc
+    if not traces:
+        return sizing, pd.DataFrame()
+    soc = pd.concat(traces, ignore_index=True)
+    if len(traces) > 1:
+        soc = soc.sort_values("_series", kind="stable", ignore_index=True)
+    return sizing, soc.drop(columns="_series")
 
 
-def _size_one(harvest: np.ndarray, load: np.ndarray, duration: np.ndarray, battery: Battery,
-              reps: int, rel_tol: float) -> tuple[dict, pd.DataFrame]:
-    days = float(duration.sum()) / 86400.0
-    steady = run_storage(harvest, load, battery)
-    min_wh = minimum_capacity_wh(harvest, load, battery, rel_tol)
-    code, text = verdict(min_wh, battery)
-    load_per_day = float(load.sum()) / days
-    time_h = np.cumsum(np.tile(duration, reps)) / 3600.0
-    trace = trace_storage(harvest, load, battery, reps)
-    lost = np.flatnonzero(trace.shortfall_wh > 0.0)
-    row = {
-        "verdict": text, "verdict_code": code,
-        "device_energy_wh_per_day": load_per_day,
-        "harvest_wh_per_day": float(harvest.sum()) / days,
-        "battery_wh": battery.capacity_wh,
-        "min_battery_wh": min_wh,
-        "loss_of_load_hours": steady.loss_of_load_hours,
-        "loss_of_load_probability": steady.loss_of_load_hours / len(harvest),
-        "shortfall_wh_per_day": float(steady.shortfall_wh.sum()) / days,
-        "autonomy_days": autonomy_days(battery, load_per_day),
-        "days_to_first_loss_of_load": float(time_h[lost[0]]) / 24.0 if len(lost) else math.inf,
-    }
-    shown = battery.with_capacity(min_wh) if code == "needs_larger_battery" else battery
-    if shown is not battery:
-        trace = trace_storage(harvest, load, shown, reps)
-    n = len(trace.stored_wh)
-    cap = shown.capacity_wh
-    floor = cap * (1.0 - shown.depth_of_discharge)
-    soc = (floor + trace.stored_wh) / cap if cap > 0 else np.full(n, np.nan)
-    table = pd.DataFrame({
-        "capacity_wh": np.full(n, cap),
-        "repetition": np.repeat(np.arange(reps), len(harvest)),
-        "time_h": time_h,
-        "stored_wh": trace.stored_wh, "soc": soc,
-        "harvest_wh": np.tile(harvest, reps), "load_wh": np.tile(load, reps),
-        "shortfall_wh": trace.shortfall_wh, "spilled_wh": trace.spilled_wh,
+def _size_batch(batch: list, battery: Battery, reps: int, rel_tol: float) -> tuple[list, pd.DataFrame]:
+    """Verdict rows and the SoC trace table of series of one length, computed side by side."""
+    harvest = np.stack([g["energy_delivered_wh"].to_numpy(dtype=float) for _, _, _, g in batch])
+    duration = np.stack([g["duration_s"].to_numpy(dtype=float) for _, _, _, g in batch])
+    hours = [g["hour"].to_numpy() for _, _, _, g in batch]
+    load = np.stack([dev.load_wh(hours[i], duration[i]) for i, (_, _, dev, _) in enumerate(batch)])
+    days = duration.sum(axis=1) / 86400.0
+    _, (_, steady_short, _) = steady_runs(harvest, load, battery)
+    steady_lol = np.count_nonzero(steady_short > 0.0, axis=1)
+    min_wh = minimum_capacities_wh(harvest, load, battery, rel_tol)
+    verdicts = [verdict(float(m), battery) for m in min_wh]
+    time_h = np.cumsum(np.tile(duration, reps), axis=1) / 3600.0
+    tiled_h, tiled_l = np.tile(harvest, reps), np.tile(load, reps)
+    ce, de, r = battery.charge_efficiency, battery.discharge_efficiency, battery.hourly_retention
+    first = simulate_storage(tiled_h, tiled_l, battery.usable_wh, ce, de, r, battery.usable_wh)
+    rows = []
+    for i, (seed, bump, dev, _) in enumerate(batch):
+        lost = np.flatnonzero(first[1][i] > 0.0)
+        load_per_day = float(load[i].sum()) / float(days[i])
+        code, text = verdicts[i]
+        rows.append({
+            "seed": seed, "bump_id": bump, "device": dev.key,
+            "verdict": text, "verdict_code": code,
+            "device_energy_wh_per_day": load_per_day,
+            "harvest_wh_per_day": float(harvest[i].sum()) / float(days[i]),
+            "battery_wh": battery.capacity_wh,
+            "min_battery_wh": float(min_wh[i]),
+            "loss_of_load_hours": int(steady_lol[i]),
+            "loss_of_load_probability": int(steady_lol[i]) / harvest.shape[1],
+            "shortfall_wh_per_day": float(steady_short[i].sum()) / float(days[i]),
+            "autonomy_days": autonomy_days(battery, load_per_day),
+            "days_to_first_loss_of_load": float(time_h[i, lost[0]]) / 24.0 if len(lost) else math.inf,
+        })
+    # the trace shown: the default battery, or the smallest sufficient one
+    larger = np.array([code == "needs_larger_battery" for code, _ in verdicts])
+    cap = np.where(larger, min_wh, battery.capacity_wh)
+    shown = [np.array(x) for x in first]
+    if larger.any():
+        usable = cap[larger] * battery.depth_of_discharge
+        for whole, part in zip(shown, simulate_storage(tiled_h[larger], tiled_l[larger], usable,
+                                                       ce, de, r, usable)):
+            whole[larger] = part
+    return rows, _trace_table(batch, verdicts, reps, cap, battery.depth_of_discharge, time_h,
+                              tiled_h, tiled_l, shown)
+
+
+def _trace_table(batch: list, verdicts: list, reps: int, cap: np.ndarray, depth_of_discharge: float,
+                 time_h: np.ndarray, harvest: np.ndarray, load: np.ndarray, run: list) -> pd.DataFrame:
+    """The SoC trace rows of a batch (the columns of :func:`size_devices`' ``soc``), series after
+    series; every array argument is ``(B, reps * n)`` but ``cap`` (``(B,)`` nominal Wh)."""
+    stored, short, spill = run
+    per, n = stored.shape[1], len(batch[0][3])
+    floor = (cap * (1.0 - depth_of_discharge))[:, None]
+    with np.errstate(invalid="ignore", divide="ignore"):
+        soc = np.where(cap[:, None] > 0, (floor + stored) / cap[:, None], np.nan)
+
+    def each(values) -> np.ndarray:  # one value per series, repeated over its rows
+        return np.repeat(np.array(values, dtype=object if isinstance(values[0], str) else None), per)
+
+    return pd.DataFrame({
+        "seed": each([s for s, _, _, _ in batch]), "bump_id": each([b for _, b, _, _ in batch]),
+        "device": each([d.key for _, _, d, _ in batch]), "verdict": each([t for _, t in verdicts]),
+        "capacity_wh": np.repeat(cap, per),
+        "repetition": np.tile(np.repeat(np.arange(reps), n), len(batch)),
+        "day": np.concatenate([np.tile(g["day"].to_numpy(), reps) for _, _, _, g in batch]),
+        "hour": np.concatenate([np.tile(g["hour"].to_numpy(), reps) for _, _, _, g in batch]),
+        "time_h": time_h.ravel(), "stored_wh": stored.ravel(), "soc": soc.ravel(),
+        "harvest_wh": harvest.ravel(), "load_wh": load.ravel(),
+        "shortfall_wh": short.ravel(), "spilled_wh": spill.ravel(),
     })
-    return row, table
 
 
 def sizing_summary(sizing: pd.DataFrame) -> pd.DataFrame:

@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield import bounds
-from sbeh_yield.harvest import kernel
+from sbeh_yield.harvest import layout  # the kernel (numba) is imported where axles are harvested
 from sbeh_yield.inputs.design import Design, load_design
 from sbeh_yield.errors import InputError
 from sbeh_yield.harvest.constants import DEFAULT_STEP_PER_OMEGA, DRIVES, MIN_SPEED_MPS, TIRES  # noqa: F401 (re-exported)
@@ -36,17 +36,17 @@ def model_params(model, load_kg, tire: str | None = None, source: str = "axles")
     from sbeh_yield.harvest.tire import contact_length_m
 
     load = np.atleast_1d(np.asarray(load_kg, dtype=float))
-    params = np.zeros((len(load), kernel.N_AXLE))
-    params[:, kernel.A_MS] = load - model.unsprung_mass_kg
-    params[:, kernel.A_MU] = model.unsprung_mass_kg
-    ms = np.maximum(params[:, kernel.A_MS], 1e-9)
+    params = np.zeros((len(load), layout.N_AXLE))
+    params[:, layout.A_MS] = load - model.unsprung_mass_kg
+    params[:, layout.A_MU] = model.unsprung_mass_kg
+    ms = np.maximum(params[:, layout.A_MS], 1e-9)
     ks, cs = suspension_at_load(model.suspension, ms, model.sprung_mass_kg, model.suspension_stiffness_n_per_m,
                                 model.suspension_damping_ns_per_m)
-    params[:, kernel.A_KS] = ks
-    params[:, kernel.A_CS] = cs
-    params[:, kernel.A_KU] = model.tire_stiffness_n_per_m
+    params[:, layout.A_KS] = ks
+    params[:, layout.A_CS] = cs
+    params[:, layout.A_KU] = model.tire_stiffness_n_per_m
     if (tire or model.tire) == "enveloping":
-        params[:, kernel.A_PATCH] = contact_length_m(load, model.tire_stiffness_n_per_m, model.tire_unloaded_radius_m,
+        params[:, layout.A_PATCH] = contact_length_m(load, model.tire_stiffness_n_per_m, model.tire_unloaded_radius_m,
                                                      source=source)
     return params
 
@@ -54,7 +54,7 @@ def model_params(model, load_kg, tire: str | None = None, source: str = "axles")
 def _axle_params(axles: pd.DataFrame, source: str, tire: str | None = None) -> np.ndarray:
     """Kernel axle parameters per row, from explicit columns or from axle_model + axle_load_kg."""
     if all(c in axles.columns for c in AXLE_PARAM_COLUMNS):
-        params = np.zeros((len(axles), kernel.N_AXLE))
+        params = np.zeros((len(axles), layout.N_AXLE))
         params[:, :len(AXLE_PARAM_COLUMNS)] = axles[list(AXLE_PARAM_COLUMNS)].to_numpy(dtype=float)
         if CONTACT_LENGTH_COLUMN in axles.columns:
             patch = _finite_column(axles, CONTACT_LENGTH_COLUMN, source)
@@ -64,7 +64,7 @@ def _axle_params(axles: pd.DataFrame, source: str, tire: str | None = None) -> n
                 row = int(np.argmax(bad))
                 raise InputError(f"contact length {patch[row]:g} m in row {row} is outside {b.describe()} ({b.source})",
                                  file=source, field=CONTACT_LENGTH_COLUMN)
-            params[:, kernel.A_PATCH] = patch
+            params[:, layout.A_PATCH] = patch
     else:
         for col in ("axle_model", "axle_load_kg"):
             if col not in axles.columns:
@@ -81,7 +81,7 @@ def _axle_params(axles: pd.DataFrame, source: str, tire: str | None = None) -> n
             row = int(np.argmax(bad))
             raise InputError(f"axle load {load[row]:g} kg is not above the unsprung mass {unsprung[row]:g} kg "
                              f"of axle model {names[codes[row]]!r}", file=source, field="axle_load_kg")
-        params = np.zeros((len(axles), kernel.N_AXLE))
+        params = np.zeros((len(axles), layout.N_AXLE))
         for k, model in enumerate(models):
             rows = codes == k
             params[rows] = model_params(model, load[rows], tire, source)
@@ -90,7 +90,7 @@ def _axle_params(axles: pd.DataFrame, source: str, tire: str | None = None) -> n
         raise InputError("the enveloping tire needs a contact length with explicit axle parameters",
                          file=source, field=CONTACT_LENGTH_COLUMN)
     if tire == "point":
-        params[:, kernel.A_PATCH] = 0.0
+        params[:, layout.A_PATCH] = 0.0
     for j, col in enumerate(AXLE_PARAM_COLUMNS):
         _check_values(params[:, j], col, source, positive=True)
     return params
@@ -99,8 +99,8 @@ def _axle_params(axles: pd.DataFrame, source: str, tire: str | None = None) -> n
 def _check_axle_rates(params: np.ndarray, source: str) -> None:
     """Refuse axles whose stiffest mode or damping rate would make the kernel's step absurdly
     small (the bound ``axle.fastest_rate_per_s`` of :mod:`sbeh_yield.bounds`)."""
-    ms, mu = params[:, kernel.A_MS], params[:, kernel.A_MU]
-    ks, cs, ku = params[:, kernel.A_KS], params[:, kernel.A_CS], params[:, kernel.A_KU]
+    ms, mu = params[:, layout.A_MS], params[:, layout.A_MU]
+    ks, cs, ku = params[:, layout.A_KS], params[:, layout.A_CS], params[:, layout.A_KU]
     rate = np.maximum(np.sqrt((ks + ku) / mu + ks / ms), cs * (1.0 / mu + 1.0 / ms))
     b = bounds.BOUNDS["axle.fastest_rate_per_s"]
     bad = ~(rate <= b.high)
@@ -211,7 +211,7 @@ def harvest(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | None =
         designs = load_design("paper-prototype")
     keys = _unit_keys(axles, unit_columns)
     if len(axles) == 0:
-        return _with_results(axles, np.zeros((kernel.N_OUT, 0)))
+        return _with_results(axles, np.zeros((layout.N_OUT, 0)))
     time_s = _finite_column(axles, "time_s", source)
     speed = _finite_column(axles, "speed_mps", source)
     if np.any(speed < 0):
@@ -227,19 +227,21 @@ def harvest(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | None =
     first_rows = axles.iloc[order[offsets[:-1]]]
     design_idx, design_list = _design_rows(designs, first_rows, design_column)
     table = np.stack([d.kernel_params() for d in design_list])
+    from sbeh_yield.harvest import kernel
+
     out_sorted = kernel.simulate_streams(offsets, np.ascontiguousarray(table[design_idx]),
                                          np.full(len(counts), drive == "mmr"), np.ascontiguousarray(time_s[order]),
                                          np.ascontiguousarray(speed[order]), np.ascontiguousarray(params[order]),
                                          float(step_per_omega))
     result = _with_results(axles, kernel.unsort_columns(out_sorted, order))
     # the model chain's output check (sbeh_yield.bounds.check_axle_results): a defect raises
-    return bounds.check_axle_results(result, stroke_m=table[design_idx, kernel.D_X][unit_id])
+    return bounds.check_axle_results(result, stroke_m=table[design_idx, layout.D_X][unit_id])
 
 
 def _with_results(axles: pd.DataFrame, columns: np.ndarray) -> pd.DataFrame:
     """``axles`` plus the result columns (``columns`` is float64[N_OUT, n_axles])."""
     # pandas keeps a float block as (columns, rows): the transposed view is taken without a copy
-    res = pd.DataFrame(columns.T, columns=list(kernel.OUTPUT_NAMES), index=axles.index, copy=False)
+    res = pd.DataFrame(columns.T, columns=list(layout.OUTPUT_NAMES), index=axles.index, copy=False)
     res["bottomed_out"] = res["bottomed_out"] > 0.5
     res["over_rating"] = res["over_rating"] > 0.5
     return pd.concat([axles, res], axis=1)
@@ -259,12 +261,14 @@ def crossing_trace(design: Design, axle: Mapping[str, float], speed_mps: float, 
         raise InputError(f"unknown drive {drive!r} (known: {', '.join(DRIVES)})", field="drive")
     if not np.isfinite(speed_mps) or speed_mps <= 0:
         raise InputError(f"speed must be > 0, got {speed_mps:g} m/s", field="speed")
+    from sbeh_yield.harvest import kernel
+
     params = np.array([[float(axle[c]) for c in AXLE_PARAM_COLUMNS] + [float(axle.get(CONTACT_LENGTH_COLUMN, 0.0))]])
     out, trace = kernel.trace_stream(design.kernel_params(), drive == "mmr", np.zeros(1), np.array([speed_mps]),
                                      params, float(step_per_omega), 200_000)
-    results = dict(zip(kernel.OUTPUT_NAMES, (float(x) for x in out[0])))
-    results["bottomed_out"] = bool(out[0, kernel.O_BOTTOMED] > 0.5)
-    results["over_rating"] = bool(out[0, kernel.O_OVER_RATING] > 0.5)
+    results = dict(zip(layout.OUTPUT_NAMES, (float(x) for x in out[0])))
+    results["bottomed_out"] = bool(out[0, layout.O_BOTTOMED] > 0.5)
+    results["over_rating"] = bool(out[0, layout.O_OVER_RATING] > 0.5)
     results["ledger_residual_j"] = ledger_residual(results)
     frame = pd.DataFrame(trace, columns=list(kernel.TRACE_NAMES))
     return results, pd.concat([frame, _after_crossing(frame, design, params[0], drive, tail_s)], ignore_index=True)
@@ -273,6 +277,8 @@ def crossing_trace(design: Design, axle: Mapping[str, float], speed_mps: float, 
 def _after_crossing(trace: pd.DataFrame, design: Design, axle: np.ndarray, drive: str, tail_s: float) -> pd.DataFrame:
     """The trace after the kernel's active phase, in closed form: the generator coasts
     (paper eq. 10) and the axle rings out on the flat road (linear two-mass model)."""
+    from sbeh_yield.harvest import kernel
+
     last = trace.iloc[-1]
     t = np.arange(1, int(tail_s / 0.002) + 1) * 0.002
     me, cb = design.equivalent_mass_kg, design.electrical_damping_ns_per_m + design.mechanical_damping_ns_per_m

@@ -125,7 +125,7 @@ class Design:
 
     def kernel_params(self) -> np.ndarray:
         """The design as the kernel's parameter vector (see ``kernel.D_*`` indices)."""
-        from sbeh_yield.harvest import kernel as k
+        from sbeh_yield.harvest import layout as k
 
         p = np.zeros(k.N_DESIGN)
         p[k.D_MB] = self.cover_mass_kg

@@ -1,0 +1,29 @@
+"""The harvest kernel's array layout: design, axle and output vectors (no numba here).
+
+The kernel (:mod:`sbeh_yield.harvest.kernel`) and the code that fills its inputs and reads its
+outputs share these indices; this module lets the latter (the design's parameter vector, an
+empty harvest's result columns) run without importing numba.
+"""
+
+# design parameter vector; the ratings are generator speeds referred to the cover [m/s] at which
+# the shaft speed, the converter's input voltage and its input current reach their limits, and
+# the converter's power limit [W] (infinite: no limit; see docs/physics.md, Ratings)
+(D_MB, D_KB, D_FP, D_X, D_ME, D_CE, D_CM, D_L1, D_L2, D_H, D_LOAD, D_W_SPEED, D_W_VOLTAGE, D_W_CURRENT,
+ D_P_MAX) = range(15)
+N_DESIGN = 15
+# axle parameter vector; A_PATCH is the tire's contact length [m], 0 for the point follower
+A_MS, A_MU, A_KS, A_CS, A_KU, A_PATCH = range(6)
+N_AXLE = 6
+# per-axle outputs
+(O_ENERGY, O_ENERGY_LOAD, O_PEAK_POWER, O_TIRE_WORK, O_MECH_LOSS, O_IMPACT_LOSS,
+ O_STORED_START, O_STORED_END, O_BOTTOMED, O_BODY_ACCEL, O_ACTIVE_TIME, O_END_GEN_SPEED,
+ O_ACTIVE_END_GEN_SPEED, O_CLIPPED, O_OVER_RATING) = range(15)
+N_OUT = 15
+OUTPUT_NAMES = ("energy_j", "energy_load_j", "peak_power_w", "tire_work_j", "mechanical_loss_j",
+                "impact_loss_j", "stored_start_j", "stored_end_j", "bottomed_out",
+                "body_peak_accel_mps2", "active_time_s", "end_generator_speed_mps",
+                "active_end_generator_speed_mps", "clipped_energy_j", "over_rating")
+OUTPUT_UNITS = ("J", "J", "W", "J", "J", "J", "J", "J", "", "m/s^2", "s", "m/s", "m/s", "J", "")
+
+
+__all__ = [n for n in dir() if n.isupper() and not n.startswith("_")]
