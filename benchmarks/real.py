@@ -17,11 +17,11 @@ SUMO files copied into a scratch folder with the bump file of ``tests/data/real`
 - ``fixed_s``: the same ``sbeh-yield run`` on an empty period (``--end-s 1``) minus ``sumo``
   on that period (its network and route loading, which plain SUMO pays too): what a run costs
   beyond SUMO whatever the traffic (target <= 1.0 s); ``fixed_raw_s`` without the subtraction;
-- ``dependency_floor_s``: a fresh Python importing what every run needs (pandas, pyarrow's
-  Parquet writer, numba and one cached ``njit`` function called: numba's first use loads its
-  type registries and imports scipy.linalg for its BLAS check) and exiting as the program does
-  (without the interpreter's final collections), measured in the same rounds;
-  ``fixed_beyond_floor_s`` = ``fixed_s`` - that: the fixed cost of sbeh-yield's own code.
+- ``dependency_floor_s``: a fresh Python importing what every run needs (pandas and pyarrow's
+  Parquet writer) and exiting as the program does (without the interpreter's final
+  collections), measured in the same rounds; ``fixed_beyond_floor_s`` = ``fixed_s`` - that: the
+  fixed cost of sbeh-yield's own code. numba is not in it: only a period with axles loads it
+  (the harvest kernel, while SUMO runs), the storage model of the sizing is numpy.
 
 The commands are interleaved ``--repeat`` times (each round alternates which of the pair runs
 first). This VM's speed drifts by 10-40 % over minutes, so the ratios are **paired**: each
@@ -64,31 +64,22 @@ def _measured(cmd: list[str], env: dict) -> tuple[float, float]:
     return wall, usage.ru_utime + usage.ru_stime
 
 
-#: A module with one cached numba function: its first call in a fresh process is numba's own
-#: start-up cost (what the harvest kernel and the storage model pay before their first call).
+#: What every run imports, and the program's exit (no final collections).
 FLOOR_MODULE = """import gc
 
-import numba
 import pandas
 import pyarrow.parquet
 
-
-@numba.njit(cache=True)
-def one(x):
-    return x + 1.0
-
-
-one(1.0)
 gc.freeze()  # as the sbeh-yield program does before it exits (no final collections)
 """
 
 
 def _floor_command(tmp: Path) -> list[str]:
-    """The dependency floor: a fresh Python importing pandas, pyarrow.parquet and numba's first use."""
+    """The dependency floor: a fresh Python importing pandas and pyarrow.parquet."""
     mod = tmp / "sbeh_floor_probe.py"
     mod.write_text(FLOOR_MODULE)
     cmd = [sys.executable, str(mod)]
-    subprocess.run(cmd, check=True)  # compile into numba's cache once
+    subprocess.run(cmd, check=True)  # once beforehand, as the timed runs are warmed
     return cmd
 
 

@@ -519,16 +519,16 @@ def test_axle_results_defects_listed(column, value, words):
 
 
 def test_harvest_refuses_to_return_a_defect(monkeypatch):
-    from sbeh_yield.harvest import axles as hv
+    from sbeh_yield.harvest import kernel
 
-    real = hv.kernel.unsort_columns
+    real = kernel.unsort_columns
 
     def broken(out, order):
         cols = real(out, order)
-        cols[hv.kernel.O_ENERGY] *= 1e3  # a kernel that creates energy
+        cols[kernel.O_ENERGY] *= 1e3  # a kernel that creates energy
         return cols
 
-    monkeypatch.setattr(hv.kernel, "unsort_columns", broken)
+    monkeypatch.setattr(kernel, "unsort_columns", broken)
     with pytest.raises(bounds.ResultDefect, match="above the tire work"):
         _harvested()
 
