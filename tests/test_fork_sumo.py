@@ -164,10 +164,12 @@ class _Child:
         self.alive = False
 
 
-@pytest.mark.parametrize("alive", [True, False])
-def test_the_waiting_work_runs_only_while_sumo_still_runs(tmp_path, alive):
+@pytest.mark.parametrize("alive, period_s, warmed", [(True, 600.0, True), (False, 600.0, False),
+                                                     (True, 1.0, False), (True, 60.0, True)])
+def test_the_waiting_work_runs_only_while_sumo_still_runs(tmp_path, alive, period_s, warmed):
     """A prelaunched SUMO that has already ended leaves nothing to overlap: no warm-up (a period
-    without crossings then loads no harvest kernel); one still running gets it."""
+    without crossings then loads no harvest kernel); one still running gets it, unless its period
+    is under driver.WARM_UP_MIN_PERIOD_S (an empty period: the warm-up would be all cost)."""
     import types
 
     from sbeh_yield.traffic import prelaunch
@@ -177,7 +179,8 @@ def test_the_waiting_work_runs_only_while_sumo_still_runs(tmp_path, alive):
     send.close()
     called = []
     reader = types.SimpleNamespace(poll=lambda **kw: None, count=0)
+    session = types.SimpleNamespace(begin_s=3600.0, end_s=3600.0 + period_s)
     started = prelaunch.Started(_Child(alive), recv, tmp_path, {})
-    out = driver._run_forked(None, reader, 0, None, lambda: called.append(True), started)
+    out = driver._run_forked(session, reader, 0, None, lambda: called.append(True), started)
     assert out == ({}, {}, {"vehicles_inserted": 0})
-    assert called == ([True] if alive else [])
+    assert called == ([True] if warmed else [])

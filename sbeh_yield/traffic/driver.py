@@ -208,8 +208,8 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
         Run libsumo in a forked child (:func:`_run_forked`) while this process parses the
         output as it grows and first calls ``while_waiting`` (what comes after SUMO and does
         not need its results: loading the numba kernels; skipped when a prelaunched SUMO has
-        already ended: there is nothing to overlap, and a period without crossings then loads
-        no harvest kernel). libsumo keeps the GIL while it steps, so only a second process
+        already ended, as there is nothing to overlap, and for periods shorter than
+        :data:`WARM_UP_MIN_PERIOD_S`; a period without crossings then loads no harvest kernel). libsumo keeps the GIL while it steps, so only a second process
         overlaps with it. Not with a ``collector``. A child the program started earlier with
         this very session (:mod:`.prelaunch`) is adopted instead of forking a new one.
     while_waiting : callable, optional
@@ -332,6 +332,11 @@ class _Session:
 
 #: Seconds between looks at the output while a forked SUMO runs.
 FORK_POLL_S = 0.05
+#: Shortest period [s] whose SUMO run gets the ``while_waiting`` head start: it loads numba and
+#: the harvest kernel (0.5-0.6 s on the 2-core VM), work only axles need; SUMO's time left in a
+#: shorter period is mostly its network load, shorter than that, and such a period rarely has a
+#: crossing (an empty one has none: the head start would be all cost).
+WARM_UP_MIN_PERIOD_S = 60.0
 
 
 def _run_forked(session: _Session, reader, poll_bytes: int,
@@ -346,7 +351,8 @@ def _run_forked(session: _Session, reader, poll_bytes: int,
     else:
         proc, recv = fork_session(session)
     try:
-        if while_waiting is not None and proc.is_alive():  # nothing to overlap once SUMO is done
+        if (while_waiting is not None and session.end_s - session.begin_s >= WARM_UP_MIN_PERIOD_S
+                and proc.is_alive()):  # nothing to overlap once SUMO is done
             try:
                 while_waiting()
             except Exception:  # only a head start: the real step does it again and says why
