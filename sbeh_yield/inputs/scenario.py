@@ -27,6 +27,7 @@ import gzip
 import math
 import warnings
 import xml.etree.ElementTree as ET
+import xml.parsers.expat
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -293,21 +294,42 @@ def _parse_xml(path: Path) -> ET.Element:
 
 # --- vehicle types ---------------------------------------------------------------------------
 
-def _vtype_elements(fh):
-    """vType elements of an XML stream (others are cleared as parsing goes)."""
-    for _, el in ET.iterparse(fh, events=("end",)):
-        if el.tag == "vType":
-            yield el
-        elif el.tag not in ("param", "vTypeDistribution"):
-            el.clear()
+def _vtype_elements(fh) -> list[tuple[dict, dict]]:
+    """``(attributes, params)`` of every vType of an XML stream, in document order.
+
+    expat with handlers for these elements only (no tree is built: a third of the time of
+    ``ElementTree.iterparse`` on route files, which are mostly vehicles); the whole stream is
+    still parsed, so a malformed file raises ``xml.parsers.expat.ExpatError``.
+    """
+    found: list[tuple[dict, dict]] = []
+    depth = [0]  # open elements inside the current vType (0: not in one)
+
+    def start(tag: str, attrs: dict) -> None:
+        if depth[0]:
+            depth[0] += 1
+            if tag == "param":
+                found[-1][1][attrs.get("key", "")] = attrs.get("value", "")
+        elif tag == "vType":
+            found.append((attrs, {}))
+            depth[0] = 1
+
+    def end(tag: str) -> None:
+        if depth[0]:
+            depth[0] -= 1
+
+    parser = xml.parsers.expat.ParserCreate()
+    parser.buffer_text = True
+    parser.StartElementHandler = start
+    parser.EndElementHandler = end
+    parser.ParseFile(fh)
+    return found
 
 
-def _vtype_row(el: ET.Element, path: Path) -> dict:
-    vid = el.get("id", "")
-    row = {"vtype_id": vid, "vclass": el.get("vClass"), "file": str(path),
-           "params": {p.get("key", ""): p.get("value", "") for p in el.iter("param")}}
+def _vtype_row(attrs: dict, params: dict, path: Path) -> dict:
+    vid = attrs.get("id", "")
+    row = {"vtype_id": vid, "vclass": attrs.get("vClass"), "file": str(path), "params": params}
     for attr, col in (("mass", "mass_kg"), ("length", "length_m")):
-        text = el.get(attr)
+        text = attrs.get(attr)
         value = math.nan
         if text is not None:
             try:
@@ -332,10 +354,10 @@ def read_vtypes(files: list[Path]) -> pd.DataFrame:
     for path in files:
         try:
             with open_xml(path) as fh:
-                # each vType is read before its parents end (and are cleared)
-                rows += [_vtype_row(el, path) for el in _vtype_elements(fh)]
-        except ET.ParseError as err:
+                found = _vtype_elements(fh)
+        except xml.parsers.expat.ExpatError as err:
             raise InputError(f"malformed XML ({err})", file=path) from None
+        rows += [_vtype_row(attrs, params, path) for attrs, params in found]
     cols = ["vtype_id", "vclass", "length_m", "mass_kg", "params", "file"]
     return pd.DataFrame(rows, columns=cols)
 
