@@ -262,7 +262,7 @@ def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
                 on_unit(done, len(units), unit, stats)
         tables = combine(st, units, all_types)
         stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
-    from sbeh_yield.budgets.assessment import assess  # numba (sizing): loaded while SUMO ran
+    from sbeh_yield.budgets.assessment import assess  # its kernel (sensitivity) loaded while SUMO ran
 
     first = sets[choices[0]]
     assessed, notes = assess(tables["axles"], tables["hourly"], tables["daily"], begin_s=begin, end_s=end,
