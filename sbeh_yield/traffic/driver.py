@@ -451,6 +451,10 @@ def prelaunched_child(conn, record: dict, work: str) -> None:
     for name, text in record["files"].items():
         Path(work, name).write_text(text.replace(WORK, work))
     installed.sumo_home()
+    # libsumo imports traci, traci sumolib, and sumolib.net pyproj (0.08 s here) if it can, for
+    # geo-projections this child never makes: SUMO starts sooner without it (sumolib runs
+    # without pyproj by design). Only this process, which runs SUMO and exits, is affected.
+    sys.modules.setdefault("pyproj", None)
     _session_child(conn, session_from_spec(record, Path(work)))
 
 
