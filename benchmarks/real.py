@@ -8,7 +8,8 @@ SUMO files copied into a scratch folder with the bump file of ``tests/data/real`
 - ``run_wall_s``: ``sbeh-yield run <scenario> --no-plots --quiet`` in a fresh process (imports,
   scenario loading, the SUMO run with the detectors, parsing, harvest, budgets, sizing, the
   Parquet reports) after one run of the same command beforehand (the network preparation is
-  cached, numba's cache filled and SUMO's launch kept for the next run: traffic/prelaunch.py);
+  cached, numba's cache filled, the package's bytecode written as Python does by default, and
+  SUMO's launch kept for the next run: traffic/prelaunch.py);
 - ``sumo_wall_s``: the ``sumo`` binary on the same prepared network, routes and period (the
   traffic layer's own command line without the detectors);
 - ``end_to_end_ratio`` = run / sumo (target <= 1.25), and the same for CPU time
@@ -103,6 +104,10 @@ def bench_scenario(name: str, repeat: int, seed: int = 1) -> dict:
 
     env = dict(os.environ, PYTHONPATH=os.pathsep.join(
         [str(ROOT), *filter(None, [os.environ.get("PYTHONPATH")])]))
+    # Python's own bytecode cache, as on a user's machine (and as pip compiles an installed
+    # package): some sandboxes set PYTHONDONTWRITEBYTECODE, which makes every timed run
+    # compile the package's sources again (~0.1 s of imports on the 2-core VM)
+    env.pop("PYTHONDONTWRITEBYTECODE", None)
     with tempfile.TemporaryDirectory(prefix="sbeh-bench-real-") as tmp:
         tmp = Path(tmp)
         env["SBEH_YIELD_CACHE"] = str(tmp / "cache")
