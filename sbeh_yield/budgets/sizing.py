@@ -276,7 +276,12 @@ def steady_runs(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: Battery,
     shortfall_wh, spilled_wh)``, each ``(B, n)`` [Wh]; ``usable_wh`` (scalar or ``(B,)``)
     defaults to the battery's."""
     charge, draw = _terms(harvest_wh, load_wh, battery)
-    usable = battery.usable_wh if usable_wh is None else np.asarray(usable_wh, dtype=float)
+    return _steady(charge, draw, battery.usable_wh if usable_wh is None else usable_wh, battery)
+
+
+def _steady(charge: np.ndarray, draw: np.ndarray, usable_wh, battery: Battery):
+    """:func:`steady_runs` from the terms of :func:`_terms`."""
+    usable = np.asarray(usable_wh, dtype=float)
     r = battery.hourly_retention
     e0 = storage.largest_fixed_point(*storage.period_map(charge, draw, usable, r))
     raw = storage.raw_energies(charge, draw, usable, r, e0)
@@ -336,18 +341,19 @@ def minimum_capacities_wh(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: 
     run side by side (each row's sequence of capacities is the one it would have alone)."""
     h = np.atleast_2d(np.asarray(harvest_wh, dtype=float))
     l = np.atleast_2d(np.asarray(load_wh, dtype=float))
+    charge, draw = _terms(h, l, battery)
 
     def lossless(rows: np.ndarray, capacity_wh: np.ndarray) -> np.ndarray:
-        short = steady_runs(h[rows], l[rows], battery, capacity_wh * battery.depth_of_discharge)[1][1]
+        short = _steady(charge[rows], draw[rows], capacity_wh * battery.depth_of_discharge, battery)[1][1]
         return ~np.any(short > 0.0, axis=1)
 
     out = np.full(len(h), math.inf)
-    every = np.arange(len(h))
-    at_zero = _can_balance(h, l, battery) & lossless(every, np.zeros(len(h)))
+    balance = _can_balance(h, l, battery)
+    at_zero = balance & lossless(np.arange(len(h)), np.zeros(len(h)))
     out[at_zero] = 0.0
     # a battery that holds the whole series' load is a natural first upper bound
     hi = np.maximum(np.sum(l, axis=1) / (battery.depth_of_discharge * battery.discharge_efficiency), 1e-9)
-    pending = _can_balance(h, l, battery) & ~at_zero
+    pending = balance & ~at_zero
     found = np.zeros(len(h), dtype=bool)
     for _ in range(60):  # doubling; rows still pending after it: self-discharge eats the surplus
         rows = np.flatnonzero(pending)

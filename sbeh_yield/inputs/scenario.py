@@ -318,7 +318,6 @@ def _vtype_elements(fh) -> list[tuple[dict, dict]]:
             depth[0] -= 1
 
     parser = xml.parsers.expat.ParserCreate()
-    parser.buffer_text = True
     parser.StartElementHandler = start
     parser.EndElementHandler = end
     parser.ParseFile(fh)
