@@ -98,7 +98,7 @@ BOUNDS: dict[str, Bound] = {b.key: b for b in (
     _B("harvester.load_resistance_ohm", 1e-3, 1e6, "ohm", f"{_PAPER} Sec. 3.3: 10.5 ohm", warn_low=0.1, warn_high=1e4),
     _B("harvester.mechanical_damping_ratio", 0.0, 2.0, "1", f"{_PAPER} Sec. 3.1: 10 % structural damping; machine structures 0.01-0.2; above 1 the cover is overdamped, above 2 the kernel's fastest mode explodes (1e6 took 175 s for 18 axles)", warn_high=0.5),
     _B("electronics.power_electronics_efficiency", 0.05, 1.0, "1", "rectifier + buck-boost charge controllers 85-98 % (small-wind/PV charge controller datasheets)", warn_low=0.5),
-    # --- ratings of the generator and its converter ([ratings], docs/physics.md, Ratings) -------
+    # --- ratings of the generator and its converter ([ratings], docs/physics.md, Rated chain) -------
     _B("ratings.generator_max_speed_rpm", 100.0, 2e5, "rpm", "maxon EC 45 flat 50 W: 10,000 rpm (data/designs/paper-prototype.toml); small PM generators 1,000-6,000 rpm, high-speed micro machines to ~1e5 rpm", warn_low=500.0, warn_high=6e4),
     _B("ratings.converter_max_voltage_v", 1.0, 2000.0, "V", "Victron SmartSolar MPPT 75/15: 75 V input; small-wind and PV charge controllers 50-250 V, string inverters 600-1500 V", warn_low=5.0, warn_high=1500.0),
     _B("ratings.converter_max_current_a", 0.01, 2000.0, "A", "Victron SmartSolar MPPT 75/15: 15 A; charge controllers 5-100 A", warn_low=0.1, warn_high=200.0),

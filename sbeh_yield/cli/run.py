@@ -89,8 +89,10 @@ def print_bump_table(table) -> None:
             "vehicles_per_day": "{:,.0f}".format, "kwh_per_day": "{:.3f}".format, "kwh_in_window": "{:.3f}".format,
             "mean_power_w": "{:.2f}".format}))
     if "clipped" in table:
-        print("(clipped: load-side energy beyond the generator's and converter's ratings, burnt in the brake "
-              "resistor and not delivered; share of the load-side energy; docs/physics.md, Ratings)")
+        print("(clipped: what the rated chain's limits cost, not delivered: the winding's extra loss while the brake "
+              "chopper holds the bus at the generator's speed or the converter's voltage limit, and the bus energy the "
+              "chopper burns below the converter's start-up voltage or above its ratings; share of the converter's "
+              "energy plus it; per limit in daily.parquet and report.html; docs/physics.md, Rated chain)")
     if "profile" in table:
         print(f"(a window shorter than a day: per day is the window expanded by the hourly profile "
               f"'{table['profile'].iloc[0]}', window.parquet; kwh_in_window is as simulated)")
