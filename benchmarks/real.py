@@ -8,8 +8,7 @@ SUMO files copied into a scratch folder with the bump file of ``tests/data/real`
 - ``run_wall_s``: ``sbeh-yield run <scenario> --no-plots --quiet`` in a fresh process (imports,
   scenario loading, the SUMO run with the detectors, parsing, harvest, budgets, sizing, the
   Parquet reports) after one run of the same command beforehand (the network preparation is
-  cached, numba's cache filled, the package's bytecode written as Python does by default, and
-  SUMO's launch kept for the next run: traffic/prelaunch.py);
+  cached, numba's cache filled and the package's bytecode written as Python does by default);
 - ``sumo_wall_s``: the ``sumo`` binary on the same prepared network, routes and period (the
   traffic layer's own command line without the detectors);
 - ``end_to_end_ratio`` = run / sumo (target <= 1.25), and the same for CPU time
@@ -119,7 +118,7 @@ def bench_scenario(name: str, repeat: int, seed: int = 1) -> dict:
                 out = tmp / f"out{i}{key}"
                 run, sumo = _commands(folder, out, end_s, seed)
                 if i == 0:
-                    _measured(run, env)  # warm: network preparation, numba's cache, the kept launch
+                    _measured(run, env)  # warm: network preparation, numba's cache
                     subprocess.run(["rm", "-rf", str(out)])
                 pair = (("run", run), ("sumo", sumo))
                 for what, cmd in (pair if i % 2 == 0 else pair[::-1]):

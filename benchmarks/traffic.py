@@ -1,7 +1,7 @@
 """Benchmark: the traffic layer against the plain ``sumo`` binary on the same prepared network.
 
     python benchmarks/traffic.py [--scenario scenarios/district] [--json] [--repeat 7]
-                                 [--inline] [--instructions 1h 24h]
+                                 [--instructions 1h 24h]
 
 For a one-hour period (the morning peak, 07:00-08:00, from an empty network) and a full
 day, it runs (a) ``sumo`` on the prepared network (bumps split in, no detectors, no Python)
@@ -9,18 +9,14 @@ day, it runs (a) ``sumo`` on the prepared network (bumps split in, no detectors,
 detector output costs, ``detector_output_ratio``), (b') libsumo alone writing them (start, one
 ``simulationStep`` to the end, close: what an in-process layer cannot beat,
 ``overhead_ratio_vs_libsumo_with_detectors``) and (c) ``sbeh_yield.traffic.layer.run_traffic``
-(libsumo, the instant loops, parsing, per-axle times, masses), each in a fresh process,
-interleaved, and reports the ratio of the fastest wall times and each process's peak resident
-memory (``ru_maxrss`` of the child; ``total_memory_mb`` adds the collector's private
-memory); ``*_median_paired`` is the median, over the rounds, of the ratio within a round (a
+(libsumo in process, the instant loops, parsing, per-axle times, masses), each in a fresh
+process, interleaved, and reports the ratio of the fastest wall times and each process's peak
+resident memory (``ru_maxrss`` of the child); ``*_median_paired`` is the median, over the rounds, of the ratio within a round (a
 check on the fastest-of ratio when the machine's speed drifts). The network preparation is
 cached before timing. Target: ``overhead_ratio`` <= 1.10 and the day's peak memory no more
 than the hour's. Wall times on a shared machine are noisy; ``cpu_ratio`` compares CPU times
 and ``--instructions`` adds the ratio of instructions executed (valgrind callgrind), which
-load cannot disturb. For periods of two hours or more the traffic layer
-parses in a forked child while SUMO steps (``collector_*``: its CPU time, its private memory
-and its RSS including the pages it shares with the parent; none of it is in
-``peak_rss_mb``/``cpu_ratio``); ``--inline`` keeps the parse in process for every period.
+load cannot disturb.
 """
 
 from __future__ import annotations
@@ -57,13 +53,7 @@ def _child_traffic(scenario: str, begin: float, end: float, seed: int, run: bool
     t0, c0 = time.perf_counter(), time.process_time()
     res = run_traffic(sc, seed, begin_s=begin, end_s=end)
     wall, cpu = time.perf_counter() - t0, time.process_time() - c0
-    import resource
-
-    helper = resource.getrusage(resource.RUSAGE_CHILDREN)  # the collector process, if any
-    print(json.dumps({"wall_s": wall, "cpu_s": cpu, "helper_peak_rss_mb": helper.ru_maxrss / 1024,
-                      "helper_cpu_s": helper.ru_utime + helper.ru_stime,
-                      "helper_private_mb": res.stats.get("collector_private_mb") or 0.0,
-                      "crossings": len(res.crossings), "axles": len(res.axles),
+    print(json.dumps({"wall_s": wall, "cpu_s": cpu, "crossings": len(res.crossings), "axles": len(res.axles),
                       "vehicles_inserted": res.vehicles_inserted}))
 
 
@@ -108,7 +98,7 @@ def _child_json(cmd: list[str]) -> tuple[dict, float]:
 
 def _instructions(cmd: list[str]) -> tuple[int, int]:
     """Instructions executed by ``cmd`` under valgrind's callgrind (deterministic, load-proof):
-    by the process itself and by its forked children (the collector), summed."""
+    by the process itself and by its forked children, summed."""
     import re
     import tempfile
 
@@ -128,32 +118,26 @@ def instruction_ratio(scenario: str, seed: int, begin: float, end: float, sumo_c
                       det_cmd) -> dict:
     """Instructions of the traffic layer's run (a child minus its import-and-load baseline)
     over those of the plain ``sumo`` binary for the same period, and of the binary writing the
-    same instant loops (``detector_instruction_ratio``); the collector's apart."""
+    same instant loops (``detector_instruction_ratio``)."""
     child = [sys.executable, __file__, "--child", scenario, str(begin), str(end), str(seed)]
-    ours, collector = _instructions(child)
+    ours = _instructions(child)[0]
     ours -= _instructions([*child, "--no-run"])[0]
     plain = _instructions(sumo_cmd)[0]
     with_det = _instructions(det_cmd)[0]
-    # None when valgrind printed no count for the collector: close() kills it if still exiting
     return {"traffic_instructions": ours, "sumo_instructions": plain,
             "sumo_with_detectors_instructions": with_det,
-            "collector_instructions": collector or None,
             "instruction_ratio": round(ours / plain, 3),
             "detector_instruction_ratio": round(with_det / plain, 3)}
 
 
-def bench(scenario: str, seed: int, repeat: int, instructions: tuple[str, ...] = (),
-          inline: bool = False) -> dict:
+def bench(scenario: str, seed: int, repeat: int, instructions: tuple[str, ...] = ()) -> dict:
     from sbeh_yield.traffic import netprep
     from sbeh_yield.inputs.scenario import load_scenario
     from sbeh_yield.traffic.layer import write_detectors
 
     sc = load_scenario(scenario)
     prepared = netprep.prepare(sc)  # warm the cache outside the timings
-    if inline:  # the children inherit it: parse in process, no collector
-        os.environ["SBEH_YIELD_COLLECTOR"] = "inline"
-    result = {"scenario": sc.name, "seed": seed, "repeat": repeat,
-              "collector": "inline" if inline else "auto", "periods": {}}
+    result = {"scenario": sc.name, "seed": seed, "repeat": repeat, "periods": {}}
     with tempfile.TemporaryDirectory(prefix="sbeh-bench-") as scratch:
         # the same instant loops the traffic layer puts in, written by the plain binary
         detectors = write_detectors(prepared.detectors, Path(scratch) / "detectors.add.xml",
@@ -192,7 +176,6 @@ def _bench_period(sc, prepared, scenario: str, seed: int, repeat: int, begin: fl
     cpu_ours = min(r[2]["cpu_s"] for r in runs)
     t_ours, rss_ours, info = min(runs, key=lambda r: r[0])
     t_det, t_lib = min(det_runs), min(lib_runs)
-    private = info.get("helper_private_mb", 0.0)
     # the median of the ratios within a round: robust to drift in the machine's speed
     paired = statistics.median(r[0] / s[0] for r, s in zip(runs, sumo_runs))
     paired_det = statistics.median(d / s[0] for d, s in zip(det_runs, sumo_runs))
@@ -209,10 +192,6 @@ def _bench_period(sc, prepared, scenario: str, seed: int, repeat: int, begin: fl
         "libsumo_with_detectors_wall_s": round(t_lib, 3),
         "overhead_ratio_vs_libsumo_with_detectors": round(t_ours / t_lib, 3),
         "peak_rss_mb": round(rss_ours, 1), "sumo_peak_rss_mb": round(rss_sumo, 1),
-        "total_memory_mb": round(rss_ours + private, 1),
-        "collector_peak_rss_mb": round(info.get("helper_peak_rss_mb", 0.0), 1),
-        "collector_cpu_s": round(info.get("helper_cpu_s", 0.0), 3),
-        "collector_private_mb": round(private, 1),
         "crossings": info["crossings"], "axles": info["axles"],
         "vehicles_inserted": info["vehicles_inserted"]}
     if instructions:
@@ -240,10 +219,8 @@ def main() -> None:
                     metavar="PERIOD", help="also count instructions with valgrind for these "
                     "periods (1h takes about a minute, 24h about 15): a ratio that a busy "
                     "machine cannot disturb")
-    ap.add_argument("--inline", action="store_true",
-                    help="parse in process for every period (SBEH_YIELD_COLLECTOR=inline)")
     args = ap.parse_args()
-    res = bench(args.scenario, args.seed, args.repeat, tuple(args.instructions), args.inline)
+    res = bench(args.scenario, args.seed, args.repeat, tuple(args.instructions))
     if args.json:
         print(json.dumps(res))
         return
@@ -259,15 +236,12 @@ def main() -> None:
               f"traffic layer over it {p['overhead_ratio_vs_sumo_with_detectors']:.3f}); libsumo "
               f"alone writing them {p['libsumo_with_detectors_wall_s']:.2f} s (traffic layer "
               f"over it {p['overhead_ratio_vs_libsumo_with_detectors']:.3f}); peak RSS "
-              f"{p['peak_rss_mb']:.0f} MB + collector {p['collector_private_mb']:.0f} MB "
-              f"private ({p['collector_peak_rss_mb']:.0f} MB RSS with shared pages) "
-              f"(sumo {p['sumo_peak_rss_mb']:.0f} MB); "
+              f"{p['peak_rss_mb']:.0f} MB (sumo {p['sumo_peak_rss_mb']:.0f} MB); "
               f"{p['crossings']} crossings")
         if "instruction_ratio" in p:
             print(f"        instructions: ratio {p['instruction_ratio']:.3f} (sumo writing the "
                   f"loops {p['detector_instruction_ratio']:.3f}) "
-                  f"({p['traffic_instructions']:.3e} vs sumo {p['sumo_instructions']:.3e}; "
-                  f"collector {p['collector_instructions'] or float('nan'):.3e})")
+                  f"({p['traffic_instructions']:.3e} vs sumo {p['sumo_instructions']:.3e})")
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """libsumo stepping in a forked copy of the process (traffic/driver.py ``fork``): the same
 traffic as stepping in this process, the waiting work really overlaps, a SUMO error is still
-one InputError line, and a child that dies is a clear error, with no child left behind."""
+one InputError line, and a child that dies is a clear error, with no child left behind; the
+batch's one choice of it (batch/run.py ``fork_sumo``)."""
 
 from __future__ import annotations
 
@@ -12,6 +13,8 @@ import time
 import pandas as pd
 import pytest
 
+from sbeh_yield.batch.engine import DaskEngine, LocalEngine, cores
+from sbeh_yield.batch.run import FORK_MIN_PERIOD_S, fork_sumo
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.scenario import load_scenario
 from sbeh_yield.traffic import driver, layer
@@ -21,10 +24,8 @@ from traffic_fixtures import make_road
 @pytest.fixture()
 def road(tmp_path, monkeypatch):
     monkeypatch.setenv("SBEH_YIELD_CACHE", str(tmp_path / "cache"))
-    monkeypatch.delenv("SBEH_YIELD_COLLECTOR", raising=False)
-    # earlier tests (Dask, thread pools) may leave an idle thread in this process, which makes
-    # _fork_is_safe say no; these tests are about the forked run itself
-    monkeypatch.setattr(layer, "_fork_is_safe", lambda: True)
+    # these tests ask for the fork themselves (fork_sumo=True), whatever idle thread earlier
+    # tests (Dask, thread pools) left in this process
     return load_scenario(make_road(tmp_path / "road", vph=900, end_s=500, sim_end_s=600))
 
 
@@ -42,10 +43,9 @@ def _forks(monkeypatch) -> list[bool]:
 
 def test_forked_sumo_gives_the_same_traffic_as_in_process(road, monkeypatch):
     seen = _forks(monkeypatch)
-    forked = layer.run_traffic(road, 3, while_waiting=lambda: None)
-    plain = layer.run_traffic(road, 3)  # nothing to overlap: SUMO steps here
-    monkeypatch.setattr(layer, "FORK_SUMO", False)
-    inline = layer.run_traffic(road, 3, while_waiting=lambda: None)
+    forked = layer.run_traffic(road, 3, fork_sumo=True, while_waiting=lambda: None)
+    plain = layer.run_traffic(road, 3)  # the default: SUMO steps here
+    inline = layer.run_traffic(road, 3, fork_sumo=False, while_waiting=lambda: None)
     assert seen == [True, False, False]
     pd.testing.assert_frame_equal(plain.axles, inline.axles)
     assert len(forked.crossings) > 20
@@ -65,7 +65,7 @@ def test_waiting_work_runs_while_sumo_steps_and_its_errors_are_ignored(road):
         calls.append([k.name for k in kids])
         raise ValueError("only a head start")
 
-    res = layer.run_traffic(road, 1, while_waiting=wait)
+    res = layer.run_traffic(road, 1, fork_sumo=True, while_waiting=wait)
     assert calls == [["sbeh-yield-sumo"]]  # SUMO was running in its child meanwhile
     assert len(res.crossings) > 0
     assert multiprocessing.active_children() == []
@@ -82,7 +82,7 @@ def test_sumo_error_in_the_child_is_one_input_error(road, tmp_path):
                                               'routes = ["road.rou.xml", "late.rou.xml"]')
     road.toml_path.write_text(toml)
     with pytest.raises(InputError) as err:
-        layer.run_traffic(load_scenario(road.dir), 1, while_waiting=lambda: None)
+        layer.run_traffic(load_scenario(road.dir), 1, fork_sumo=True, while_waiting=lambda: None)
     text = str(err.value)
     assert len(text.splitlines()) == 1 and "late.rou.xml" in text and "'nosuch'" in text, text
     assert multiprocessing.active_children() == []
@@ -95,7 +95,7 @@ def test_a_child_that_dies_is_a_clear_error(road):
         time.sleep(0.2)
 
     with pytest.raises(RuntimeError, match=r"SUMO process ended without a result \(exit code -9\)"):
-        layer.run_traffic(road, 1, while_waiting=kill_sumo)
+        layer.run_traffic(road, 1, fork_sumo=True, while_waiting=kill_sumo)
     assert multiprocessing.active_children() == []
 
 
@@ -106,18 +106,42 @@ def test_no_fork_beside_another_thread():
     t = threading.Thread(target=stop.wait)
     t.start()
     try:
-        assert not layer._fork_sumo()
+        assert not driver.fork_is_safe()
+        assert not fork_sumo(LocalEngine(1), 1, 600.0)
     finally:
         stop.set()
         t.join()
 
 
-def test_no_fork_inside_a_pool_worker(monkeypatch):
-    monkeypatch.setenv("SBEH_YIELD_COLLECTOR", "inline")  # what the pool initializer sets
-    assert not layer._fork_sumo()
-    monkeypatch.delenv("SBEH_YIELD_COLLECTOR")
-    monkeypatch.setattr(layer, "FORK_SUMO", False)
-    assert not layer._fork_sumo()
+@pytest.mark.parametrize("engine, units, period_s, forked", [
+    (LocalEngine(1), 1, 600.0, True),  # one unit here, with work to overlap
+    (LocalEngine(2), 1, 600.0, True),  # a single unit runs here whatever the pool size
+    (LocalEngine(2), 4, 600.0, False),  # a pool's workers fill the cores
+    (LocalEngine(1, in_process=False), 1, 600.0, False),  # a pool of one is still a pool
+    (DaskEngine(), 1, 600.0, False),  # a cluster's workers
+    (LocalEngine(1), 1, FORK_MIN_PERIOD_S - 1.0, False),  # mostly the network load: nothing to overlap
+    (LocalEngine(1), 1, FORK_MIN_PERIOD_S, True)])
+def test_the_batch_forks_sumo_only_where_a_unit_runs_here_with_work_to_overlap(engine, units, period_s, forked):
+    if not driver.fork_is_safe():  # an idle thread an earlier test left behind
+        pytest.skip("another thread in this process")
+    assert fork_sumo(engine, units, period_s) is (forked and cores() >= 2)
+
+
+def test_the_choice_reaches_every_unit(tmp_path, monkeypatch):
+    """A pool's units step SUMO in their worker; a single unit here forks it (the manifests say)."""
+    from sbeh_yield.batch.run import run_scenario
+    from sbeh_yield.batch.store import UnitStore
+
+    monkeypatch.setenv("SBEH_YIELD_CACHE", str(tmp_path / "cache"))
+    folder = make_road(tmp_path / "road", vph=300, end_s=120, sim_end_s=120)
+
+    def forked(store, **kw) -> list[bool]:
+        res = run_scenario(folder, store=store, **kw)
+        return [UnitStore(store).manifest(u.key)["stats"]["traffic"]["sumo_forked"] for u in res.units]
+
+    assert forked(tmp_path / "pool", seeds=2, workers=2) == [False, False]
+    if fork_sumo(LocalEngine(1), 1, 120.0):  # this process may fork (no idle thread left behind)
+        assert forked(tmp_path / "here", seeds=1, workers=1) == [True]
 
 
 def test_sumo_starts_before_numba_is_loaded(tmp_path):
@@ -140,47 +164,6 @@ run_scenario({str(make_road(tmp_path / "road", vph=300, end_s=120, sim_end_s=120
 print("numba after:", "numba" in sys.modules)
 """
     env = dict(os.environ, SBEH_YIELD_CACHE=str(tmp_path / "cache"))
-    env.pop("SBEH_YIELD_COLLECTOR", None)
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env)
     assert out.returncode == 0, out.stderr[-2000:]
     assert "numba at fork: False" in out.stdout and "numba after: True" in out.stdout, out.stdout
-
-
-class _Child:
-    """A stand-in for the SUMO child's process: alive or already ended."""
-
-    exitcode = 0
-
-    def __init__(self, alive: bool):
-        self.alive = alive
-
-    def is_alive(self) -> bool:
-        return self.alive
-
-    def join(self):
-        pass
-
-    def kill(self):
-        self.alive = False
-
-
-@pytest.mark.parametrize("alive, period_s, warmed", [(True, 600.0, True), (False, 600.0, False),
-                                                     (True, 1.0, False), (True, 60.0, True)])
-def test_the_waiting_work_runs_only_while_sumo_still_runs(tmp_path, alive, period_s, warmed):
-    """A prelaunched SUMO that has already ended leaves nothing to overlap: no warm-up (a period
-    without crossings then loads no harvest kernel); one still running gets it, unless its period
-    is under driver.WARM_UP_MIN_PERIOD_S (an empty period: the warm-up would be all cost)."""
-    import types
-
-    from sbeh_yield.traffic import prelaunch
-
-    recv, send = multiprocessing.Pipe(duplex=False)
-    send.send(("done", ({}, {}, {"vehicles_inserted": 0})))
-    send.close()
-    called = []
-    reader = types.SimpleNamespace(poll=lambda **kw: None, count=0)
-    session = types.SimpleNamespace(begin_s=3600.0, end_s=3600.0 + period_s)
-    started = prelaunch.Started(_Child(alive), recv, tmp_path, {})
-    out = driver._run_forked(session, reader, 0, None, lambda: called.append(True), started)
-    assert out == ({}, {}, {"vehicles_inserted": 0})
-    assert called == ([True] if warmed else [])

@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 import sys
 from pathlib import Path
 
@@ -445,63 +444,12 @@ def test_vehicles_departing_past_a_bump_do_not_cross_it(tmp_path, cache):
     assert res.vehicles_inserted == 3  # f.0, early and late all drove
 
 
-def _count_forks(monkeypatch) -> list:
-    """Let the collector fork whatever other tests left running (a dask thread lingers), and
-    return a list that gets an item per collector started."""
-    monkeypatch.setattr(traffic, "_fork_is_safe", lambda: True)
-    spy = []
-    real = traffic._ForkCollector.__init__
-    monkeypatch.setattr(traffic._ForkCollector, "__init__",
-                        lambda self, *a: spy.append(1) or real(self, *a))
-    return spy
-
-
-def test_collector_process_and_in_process_agree(road, cache, monkeypatch):
-    sc, res, _ = road  # the fixture's 900 s ran in process
-    monkeypatch.setattr(traffic, "PARALLEL_MIN_PERIOD_S", 0.0)
-    monkeypatch.setattr(traffic, "COLLECTOR_POLL_BYTES", 1 << 12)  # many chunks
-    spy = _count_forks(monkeypatch)
-    forked = traffic.run_traffic(sc, 1, cache_dir=cache)
-    assert spy  # the forked child did the work
-    pd.testing.assert_frame_equal(res.crossings, forked.crossings)
-    pd.testing.assert_frame_equal(res.axles, forked.axles)
-
-
-def test_no_fork_beside_another_python_thread(tmp_path):
-    import threading
-
-    stop = threading.Event()
-    other = threading.Thread(target=stop.wait)
-    other.start()
-    try:
-        assert not traffic._fork_is_safe()
-        assert traffic._ForkCollector.maybe(None, None, None, 1, tmp_path, 1e9) is None
-    finally:
-        stop.set()
-        other.join()
-
-
-def test_failed_collector_falls_back_to_parsing_here(road, cache, monkeypatch):
-    sc, res, _ = road
-    monkeypatch.setattr(traffic, "PARALLEL_MIN_PERIOD_S", 0.0)
-    monkeypatch.setattr(traffic, "_collector_child", lambda *a: os._exit(3))  # dies at once
-    spy = _count_forks(monkeypatch)
-    again = traffic.run_traffic(sc, 1, cache_dir=cache)
-    assert spy  # a child was forked (and died)
-    pd.testing.assert_frame_equal(res.crossings, again.crossings)
-    pd.testing.assert_frame_equal(res.axles, again.axles)
-
-
-@pytest.mark.parametrize("parallel", [True, False])
-def test_error_while_building_tables_reaches_the_caller(tmp_path, cache, monkeypatch, parallel):
-    monkeypatch.setattr(traffic, "PARALLEL_MIN_PERIOD_S", 0.0 if parallel else 1e9)
-    spy = _count_forks(monkeypatch)
+def test_error_while_building_tables_reaches_the_caller(tmp_path, cache):
     folder = make_road(tmp_path / "road", vph=600, end_s=100, sim_end_s=300)
     add = folder / "vtypes.add.xml"
     add.write_text(add.read_text().replace('value="passenger_car"', 'value="spaceship"'))
     with pytest.raises(InputError, match=r"vtypes.add.xml.*'car'.*spaceship"):
         traffic.run_traffic(load_scenario(folder), 1, cache_dir=cache)
-    assert bool(spy) == parallel  # the error came from the child when it ran
 
 
 def test_parser_reads_escapes_extra_attributes_and_rejects_other_formats(tmp_path):

@@ -86,13 +86,8 @@ def _numba_threads_now() -> int:
 
 
 def _init_pool_worker(threads: int) -> None:
-    """Pool initializer: numba threads before numba starts its pool (and after, if it already has).
-
-    The pool's workers already fill the cores, so each unit parses its SUMO output in its own
-    process instead of starting a collector process beside it (that would oversubscribe).
-    """
+    """Pool initializer: numba threads before numba starts its pool (and after, if it already has)."""
     os.environ["NUMBA_NUM_THREADS"] = str(threads)
-    os.environ["SBEH_YIELD_COLLECTOR"] = "inline"
     _set_numba_threads(threads)
 
 
@@ -143,21 +138,21 @@ class LocalEngine:
     def size(self, n_units: int) -> int:
         return max(1, min(self.workers or cores(), n_units))
 
+    def runs_here(self, n_units: int) -> bool:
+        """Whether ``n_units`` units run in this process (one worker), not in a pool."""
+        return self.size(n_units) == 1 and self.in_process is not False
+
     def run(self, units: list[Unit], work: Callable, progress: Callable | None = None
             ) -> Iterator[tuple[Unit, tuple]]:
         """Yield ``(unit, work(unit))`` as units finish (one worker: in this process, in order)."""
         n = self.size(len(units))
-        if n == 1 and self.in_process is not False:
+        if self.runs_here(len(units)):
             for u in units:
                 report = None if progress is None else (lambda t, c, s=u.seed: progress(s, t, c))
                 yield u, execute(work, u, progress=report)
             return
         import multiprocessing
         from concurrent.futures import ProcessPoolExecutor, as_completed  # 0.03 s: only for a pool
-
-        from sbeh_yield.traffic import prelaunch
-
-        prelaunch.discard("a pool runs the units")  # a SUMO started for this process would only take a core
 
         pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"),
                                    initializer=_init_pool_worker, initargs=(numba_threads(n),))
@@ -177,6 +172,10 @@ class DaskEngine:
 
     def __init__(self, scheduler=None, workers: int | None = None):
         self.scheduler, self.workers = scheduler, check_workers(workers)
+
+    def runs_here(self, n_units: int) -> bool:
+        """Never: the cluster's workers run every unit."""
+        return False
 
     @contextlib.contextmanager
     def client(self):

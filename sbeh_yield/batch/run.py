@@ -42,6 +42,26 @@ from sbeh_yield.results import RunResult
 
 #: The traffic tables a unit keeps in the store before its harvest.
 TRAFFIC_PARTS = ("crossings", "axles")
+#: Shortest period [s] worth a forked SUMO: beside it this process loads the harvest kernel
+#: (numba, 0.5-0.6 s on the 2-core VM) and parses the output; SUMO's time in a shorter period
+#: is mostly its network load, and such a period rarely has an axle to harvest (an empty one
+#: has none: the kernel would be loaded for nothing).
+FORK_MIN_PERIOD_S = 60.0
+
+
+def fork_sumo(runner, n_units: int, period_s: float) -> bool:
+    """The batch's one execution choice: whether its units' SUMO steps in a forked child while
+    the process running the unit loads the harvest kernel and parses SUMO's output.
+
+    Yes when the units run in this process (a pool's or a cluster's workers fill the cores
+    already), there is a second core, a fork is safe here
+    (:func:`sbeh_yield.traffic.driver.fork_is_safe`) and the period has work to overlap
+    (:data:`FORK_MIN_PERIOD_S`); else SUMO steps in the process that runs the unit.
+    """
+    from sbeh_yield.traffic.driver import fork_is_safe
+
+    runs_here = getattr(runner, "runs_here", lambda n: False)(n_units)
+    return runs_here and eng.cores() >= 2 and period_s >= FORK_MIN_PERIOD_S and fork_is_safe()
 
 
 def choose_seeds(scenario, n: int | None) -> tuple[int, ...]:
@@ -77,7 +97,7 @@ def traffic_key(unit: Unit, scenario, day_type) -> str:
 
 
 def run_unit(unit, progress: Callable[[float, int], None] | None = None,
-             traffic_store: str | None = None) -> tuple[dict[str, pd.DataFrame], dict]:
+             traffic_store: str | None = None, fork: bool = False) -> tuple[dict[str, pd.DataFrame], dict]:
     """One unit end to end: SUMO traffic of its day type, then the model chain.
 
     Parameters
@@ -86,6 +106,8 @@ def run_unit(unit, progress: Callable[[float, int], None] | None = None,
     progress : ``progress(sim_time_s, crossings_so_far)`` during the SUMO run.
     traffic_store : folder where the unit's traffic tables are kept once SUMO is done (and
         found again); None: not kept.
+    fork : SUMO steps in a forked child while this process loads the harvest kernel
+        (:func:`fork_sumo`); else in this process.
 
     Returns
     -------
@@ -101,8 +123,8 @@ def run_unit(unit, progress: Callable[[float, int], None] | None = None,
     day_type = daytypes.load_day_types(scenario)[unit.day_type]
     chain = ModelChain(bump_designs(scenario.bumps, unit.design), unit.drive,
                        labels={"day_type": unit.day_type}, label_design=True)
-    crossings, axles, stats = _traffic(unit, scenario, day_type, progress, traffic_store,
-                                       while_waiting=chain.warm_up)
+    crossings, axles, stats = _traffic(unit, scenario, day_type, progress, traffic_store, fork,
+                                       chain.warm_up)
     cr = crossings.copy()
     cr.insert(0, "seed", unit.seed)
     cr.insert(1, "day_type", unit.day_type)
@@ -138,10 +160,10 @@ def _scenario(scenario_dir):
     return scenario
 
 
-def _traffic(unit, scenario, day_type, progress, traffic_store, while_waiting=None
+def _traffic(unit, scenario, day_type, progress, traffic_store, fork: bool, while_waiting
              ) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """The unit's crossings and axles: from the traffic store, or SUMO (then kept there;
-    ``while_waiting``: see :func:`sbeh_yield.traffic.layer.run_traffic`)."""
+    ``fork``, ``while_waiting``: see :func:`sbeh_yield.traffic.layer.run_traffic`)."""
     from sbeh_yield.traffic.layer import run_traffic
 
     folder = None if traffic_store is None else Path(traffic_store) / "traffic" / traffic_key(unit, scenario, day_type)
@@ -152,7 +174,7 @@ def _traffic(unit, scenario, day_type, progress, traffic_store, while_waiting=No
     with tempfile.TemporaryDirectory(prefix="sbeh-unit-") as work:
         sc = daytypes.scenario_for(scenario, day_type, Path(work))
         traffic = run_traffic(sc, unit.seed, progress=progress, begin_s=unit.begin_s, end_s=unit.end_s,
-                              while_waiting=while_waiting)
+                              fork_sumo=fork, while_waiting=while_waiting)
     stats = {**{k: v for k, v in traffic.stats.items() if k not in ("crossings", "axles")},
              "vehicles_inserted": traffic.vehicles_inserted, "teleports": traffic.teleports,
              "traffic_wall_s": traffic.wall_s, "traffic": traffic.stats, "sumo_log": traffic.sumo_log.summary()}
@@ -250,7 +272,8 @@ def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
                 if u.key not in todo_keys:
                     done += 1
                     on_unit(done, len(units), u, None)
-        work = functools.partial(run_unit, traffic_store=str(st.root.resolve()))
+        work = functools.partial(run_unit, traffic_store=str(st.root.resolve()),
+                                 fork=fork_sumo(runner, len(todo), end - begin))
         for unit, (frames, stats) in runner.run(todo, work, progress=progress):
             if stats.get("code") != code_digest():  # the key promises this machine's code
                 raise InputError(f"worker {stats.get('host')} (pid {stats.get('pid')}) ran other sbeh-yield "
@@ -296,4 +319,4 @@ def _manifest(unit, scenario, day_type, stats: dict, runner) -> dict:
             "stats": stats, "written_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
 
 
-__all__ = ["run_scenario", "run_unit", "combine", "choose_seeds", "traffic_key", "RunResult"]
+__all__ = ["run_scenario", "run_unit", "combine", "choose_seeds", "traffic_key", "fork_sumo", "RunResult"]

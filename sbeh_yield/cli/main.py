@@ -93,13 +93,7 @@ def command_line() -> None:
     """The ``sbeh-yield`` program: :func:`main`, then exit without the interpreter's last garbage
     collections over every object pandas, numba and SUMO made (0.2 s of a run's exit, measured;
     everything is written and closed by then, and ``atexit`` work still runs). Not in :func:`main`,
-    which tests and notebooks call: there frozen garbage would never be freed. Only here may
-    ``run`` start SUMO before it is ready for it (:mod:`sbeh_yield.traffic.prelaunch`)."""
-    from sbeh_yield import startup
-    from sbeh_yield.traffic import prelaunch
-
-    startup.as_program()  # numba's first use without SciPy's import (startup.py)
-    prelaunch.arm()
+    which tests and notebooks call: there frozen garbage would never be freed."""
     code = main()
     gc.freeze()
     sys.exit(code)

@@ -112,11 +112,6 @@ def print_year_table(result) -> None:
 
 
 def run(args) -> int:
-    if args.engine == "local":  # SUMO's last launch for this run starts now (traffic/prelaunch.py)
-        from sbeh_yield.traffic import driver, prelaunch
-
-        driver.prelaunch_sumo(prelaunch.launch_key(args.scenario, seeds=args.seeds, begin_s=args.begin_s,
-                                                   end_s=args.end_s, day_types=args.day_types))
     from sbeh_yield.batch.run import run_scenario
     from sbeh_yield.output.reports import check_out, report_names, write_reports
     from sbeh_yield.results import RunResult, bump_table, bump_table_json

@@ -394,9 +394,6 @@ def run_config(options: dict[str, str], cache_dir: Path | None = None) -> Path |
     except OSError:
         intact = False
     if not intact:
-        from sbeh_yield.traffic import cache
-
-        cache.note_write()
         write_config(options, path)
     return path
 

@@ -34,28 +34,11 @@ DIGESTS = "digests.json"
 LAYOUT = "verified-1"
 #: Environment variable overriding the cache root.
 ENV = "SBEH_YIELD_CACHE"
-#: Kinds of entries (subfolders of the root); ``clear`` removes only these and :data:`LAUNCHES`.
+#: Kinds of entries (subfolders of the root); ``clear`` removes only these.
 KINDS = ("net", "routes")
-#: Subfolder of the SUMO launches the program keeps (:mod:`sbeh_yield.traffic.prelaunch`): files.
-LAUNCHES = "launch"
 #: https://bford.info/cachedir/ : backup tools skip a folder holding this file.
 TAG_NAME = "CACHEDIR.TAG"
 TAG = "Signature: 8a477f597d28d172789f06886806bc55\n# sbeh-yield cache of prepared SUMO networks and routes\n"
-
-
-#: Entries built or rebuilt, and files rewritten, in this process (:func:`writes`).
-_WRITES = [0]
-
-
-def note_write() -> None:
-    """Count a cache entry built or mended, or a cached file rewritten, in this process."""
-    _WRITES[0] += 1
-
-
-def writes() -> int:
-    """How many cache entries this process built or mended and cached files it rewrote (a
-    prelaunched SUMO that may have read them before is not used: :mod:`.prelaunch`)."""
-    return _WRITES[0]
 
 
 class CacheWarning(UserWarning):
@@ -220,7 +203,6 @@ def ensure(folder: Path, build: Callable[[Path], dict | None]) -> Entry:
             return _load(folder)
         warn(f"damaged cache entry ({why}); removed and rebuilt", folder)
         _remove(folder)
-    note_write()
     folder.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{folder.name}.", suffix=".part", dir=folder.parent))
     try:
@@ -250,24 +232,20 @@ def info(where: Path | None = None) -> dict:
         size = sum(f.stat().st_size for e in entries for f in e.rglob("*") if f.is_file())
         bad = [e.name for e in entries if damage(e) is not None]
         out["kinds"][kind] = {"entries": len(entries), "bytes": size, "damaged": bad}
-    kept = sorted((base / LAUNCHES).glob("*.json")) if (base / LAUNCHES).is_dir() else []
-    out["kinds"][LAUNCHES] = {"entries": len(kept), "bytes": sum(f.stat().st_size for f in kept), "damaged": []}
     return out
 
 
 def clear(where: Path | None = None) -> int:
-    """Remove every entry (the ``net`` and ``routes`` folders) and the kept SUMO launches
-    (``launch``, :mod:`.prelaunch`), nothing else; returns how many."""
+    """Remove every entry (the ``net`` and ``routes`` folders), nothing else; returns how many."""
     base = Path(where) if where is not None else root()
     n = 0
-    for kind in (*KINDS, LAUNCHES):
+    for kind in KINDS:
         folder = base / kind
         if folder.is_dir() and not folder.is_symlink():
-            n += sum(1 for p in folder.iterdir() if not p.name.startswith(".")
-                     and (p.is_dir() if kind != LAUNCHES else p.suffix == ".json"))
+            n += sum(1 for p in folder.iterdir() if not p.name.startswith(".") and p.is_dir())
             shutil.rmtree(folder)
     return n
 
 
-__all__ = ["CacheWarning", "Entry", "ensure", "writes", "note_write", "damage", "root", "preferred_root", "fallback_root",
+__all__ = ["CacheWarning", "Entry", "ensure", "damage", "root", "preferred_root", "fallback_root",
            "info", "clear", "DIGESTS", "ENV"]

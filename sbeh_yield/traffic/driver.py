@@ -6,13 +6,12 @@ between them is an explicit option:
 
 - ``extra_args``: more SUMO options (the tripinfo and emissions devices of the cost runs);
 - ``end_early``: stop once SUMO expects no more vehicles (``getMinExpectedNumber() == 0``);
-- ``collector``: a forked collector parsing the detector output on the second core while SUMO
-  steps (:class:`sbeh_yield.traffic.layer._ForkCollector`); without one the
-  :class:`~sbeh_yield.traffic.layer.InstantReader` parses in process, every ``poll_bytes``;
 - ``fork``: libsumo steps in a forked copy of this process (same library, same arguments, no
-  TraCI socket) while this one parses the output as it grows and, first, prepares what comes
-  after SUMO (``while_waiting``: the traffic layer loads the harvest's numba kernels there);
-  libsumo holds the GIL while it steps, so a thread could not overlap with it;
+  TraCI socket) while this one parses the output as it grows and, first, does what it was given
+  to do meanwhile (``while_waiting``); libsumo holds the GIL while it steps, so a thread could
+  not overlap with it. Without it SUMO steps here and the :class:`~sbeh_yield.traffic.layer.
+  InstantReader` parses every ``poll_bytes``. Whether to fork is the caller's choice, made once
+  (:func:`sbeh_yield.batch.run.fork_sumo`);
 - ``emission_classes``: also return each vehicle type's emission class.
 
 SUMO's warnings and errors go to a scratch ``--error-log`` (``--no-warnings false``: the option
@@ -31,8 +30,7 @@ departure, not counted), ``vehicles_inserted``, ``vehicles_not_inserted`` (the
 difference: still waiting for a free place, ``vehicles_waiting_at_end``, or discarded by SUMO),
 ``vehicles_running_at_end``, ``teleports`` (and ``teleports_jam``/``_yield``/``_wrong_lane``),
 ``end_s_reached`` (the SUMO time at the end), per bump ``vehicles_on_bump_lanes_at_end``, and
-``sumo_prelaunched`` (the forked SUMO was the one the program started before the run was ready,
-:mod:`sbeh_yield.traffic.prelaunch`).
+``sumo_forked`` (SUMO stepped in a forked child).
 """
 
 from __future__ import annotations
@@ -48,7 +46,7 @@ from typing import TYPE_CHECKING, Callable, Iterable
 
 from sbeh_yield.errors import InputError
 
-if TYPE_CHECKING:  # no pandas at import: a prelaunched SUMO child imports this module alone
+if TYPE_CHECKING:
     import pandas as pd
 
 #: Simulated seconds between parsing rounds and progress reports.
@@ -128,16 +126,14 @@ def _mask(message: str) -> str:
 
 @dataclass
 class SumoRun:
-    """What one SUMO run returned: parsed detector records (or the collector's tables), the
-    vehicle types SUMO loaded, its accounting and its log."""
+    """What one SUMO run returned: parsed detector records, the vehicle types SUMO loaded, its
+    accounting and its log."""
 
     records: dict | None
-    tables: tuple | None
     type_info: dict[str, tuple[str, float]]
     emission_classes: dict[str, str]
     stats: dict
     log: SumoLog
-    collector_private_mb: float | None = None
 
 
 @dataclass(frozen=True)
@@ -172,8 +168,8 @@ def bump_lanes(detectors: "pd.DataFrame | None") -> tuple[tuple[str, str], ...] 
 
 def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Path,
              sources: Sources, detectors: "pd.DataFrame | None" = None,
-             extra_args: Iterable[str] = (), end_early: bool = False, collector=None,
-             poll_bytes: int = 0, emission_classes: bool = False, chunk_s: float = CHUNK_S,
+             extra_args: Iterable[str] = (), end_early: bool = False, poll_bytes: int = 0,
+             emission_classes: bool = False, chunk_s: float = CHUNK_S,
              progress: Callable[[float, int], None] | None = None, fork: bool = False,
              while_waiting: Callable[[], None] | None = None) -> SumoRun:
     """Run SUMO (libsumo) over ``[begin_s, end_s)`` and read its detector output.
@@ -185,7 +181,7 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
     begin_s, end_s : float
         The simulated period [s].
     reader : InstantReader
-        Parses the instant-loop output (in this process, or in the collector).
+        Parses the instant-loop output, in this process.
     work : Path
         Scratch folder (the SUMO log and captured stderr go there).
     sources : Sources
@@ -196,22 +192,16 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
         More SUMO options.
     end_early : bool
         Stop when SUMO expects no more vehicles.
-    collector : _ForkCollector, optional
-        Forked before this call (no SUMO thread may exist at the fork); SUMO runs in process.
     poll_bytes : int
-        Parsing in this process: a round once this many bytes [B] of output are new.
+        A parsing round once this many bytes [B] of output are new.
     emission_classes : bool
         Also return ``vtype_id -> emission class``.
     chunk_s : float
         Simulated seconds [s] between parsing rounds and ``progress(sim_time_s, crossings)``.
     fork : bool
-        Run libsumo in a forked child (:func:`_run_forked`) while this process parses the
-        output as it grows and first calls ``while_waiting`` (what comes after SUMO and does
-        not need its results: loading the numba kernels; skipped when a prelaunched SUMO has
-        already ended, as there is nothing to overlap, and for periods shorter than
-        :data:`WARM_UP_MIN_PERIOD_S`; a period without crossings then loads no harvest kernel). libsumo keeps the GIL while it steps, so only a second process
-        overlaps with it. Not with a ``collector``. A child the program started earlier with
-        this very session (:mod:`.prelaunch`) is adopted instead of forking a new one.
+        Run libsumo in a forked child (:func:`_run_forked`) while this process calls
+        ``while_waiting`` once, then parses the output as it grows. The caller makes sure a fork
+        is safe here (:func:`fork_is_safe`). False: SUMO steps in this process.
     while_waiting : callable, optional
         With ``fork``: called once while SUMO runs; an exception it raises is ignored (what
         it prepares is done again, and fails again, where it is needed).
@@ -221,54 +211,28 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
     InputError
         SUMO could not load or run the scenario (one line: file, item, SUMO's message).
     """
-    from sbeh_yield.traffic import netprep, prelaunch
+    from sbeh_yield.traffic import netprep
 
-    err_log = work / "sumo.error.log"
     args = full_args(args, work, extra_args)
     netprep.sumo_home()
     session = _Session(args, float(begin_s), float(end_s), float(chunk_s), end_early,
-                       bump_lanes(detectors), emission_classes, err_log, work / "sumo.stderr",
-                       sources)
-    tables = records = started = None
-    try:
-        if fork and collector is None:
-            spec = session_spec(session, work)
-            started = prelaunch.claim(spec, work)
-            if started is None:
-                prelaunch.remember(spec, work)
-            else:  # the same SUMO run, started earlier in its own folder: read it there
-                reader.path = started.work / Path(reader.path).relative_to(work)
-                err_log = started.work / err_log.relative_to(work)
-            type_info, eclass, stats = _run_forked(session, reader, poll_bytes, progress,
-                                                   while_waiting, started)
-        else:
-            def chunk(t: float, type_info: dict) -> None:
-                if collector is None:
-                    reader.poll(min_bytes=poll_bytes)
-                else:
-                    collector.submit(False, type_info)
-                if progress is not None:
-                    progress(t, reader.count if collector is None else collector.count)
+                       bump_lanes(detectors), emission_classes, work / "sumo.error.log",
+                       work / "sumo.stderr", sources)
+    if fork:
+        type_info, eclass, stats = _run_forked(session, reader, poll_bytes, progress, while_waiting)
+    else:
+        def chunk(t: float, _types: dict) -> None:
+            reader.poll(min_bytes=poll_bytes)
+            if progress is not None:
+                progress(t, reader.count)
 
-            type_info, eclass, stats = session.run(
-                chunk, stop=None if collector is None else lambda: collector.error is not None)
-            _release_freed_memory()  # what SUMO freed at close: room for the tables
-        if collector is not None:
-            collector.submit(True, type_info)
-            tables = collector.finish()  # raises what the child raised; None if it died
-        if tables is None:  # in process (or the child failed: the whole output is on disk)
-            reader.poll(final=True)
-            records = reader.result()
-        log = SumoLog.parse(_read_log(err_log))
-    finally:
-        if collector is not None:
-            collector.close()
-        if started is not None:
-            prelaunch.release(started)
+        type_info, eclass, stats = session.run(chunk)
+        _release_freed_memory()  # what SUMO freed at close: room for the tables
+    reader.poll(final=True)
+    log = SumoLog.parse(_read_log(session.err_log))
     stats["sumo_warnings"], stats["sumo_errors"] = log.warnings, log.errors
-    stats["sumo_prelaunched"] = started is not None
-    return SumoRun(records, tables, type_info, eclass, stats, log,
-                   None if collector is None else collector.private_mb)
+    stats["sumo_forked"] = bool(fork)
+    return SumoRun(reader.result(), type_info, eclass, stats, log)
 
 
 @dataclass(frozen=True)
@@ -287,8 +251,7 @@ class _Session:
     stderr_file: Path
     sources: Sources
 
-    def run(self, on_chunk: Callable[[float, dict], None],
-            stop: Callable[[], bool] | None = None) -> tuple[dict, dict, dict]:
+    def run(self, on_chunk: Callable[[float, dict], None]) -> tuple[dict, dict, dict]:
         """``(type_info, emission_classes, stats)``; ``on_chunk(t, type_info)`` after each chunk."""
         import libsumo
 
@@ -302,7 +265,7 @@ class _Session:
             raise sumo_error(err, _read_log(self.err_log), self.sources, when="loading") from None
         try:
             t = self.begin_s
-            while t < self.end_s and (stop is None or not stop()):
+            while t < self.end_s:
                 t = min(t + self.chunk_s, self.end_s)
                 with quiet:
                     libsumo.simulationStep(t)
@@ -332,27 +295,17 @@ class _Session:
 
 #: Seconds between looks at the output while a forked SUMO runs.
 FORK_POLL_S = 0.05
-#: Shortest period [s] whose SUMO run gets the ``while_waiting`` head start: it loads numba and
-#: the harvest kernel (0.5-0.6 s on the 2-core VM), work only axles need; SUMO's time left in a
-#: shorter period is mostly its network load, shorter than that, and such a period rarely has a
-#: crossing (an empty one has none: the head start would be all cost).
-WARM_UP_MIN_PERIOD_S = 60.0
 
 
 def _run_forked(session: _Session, reader, poll_bytes: int,
                 progress: Callable[[float, int], None] | None,
-                while_waiting: Callable[[], None] | None, started=None) -> tuple[dict, dict, dict]:
-    """:meth:`_Session.run` in a forked child (or the prelaunched one, ``started``); meanwhile
-    ``while_waiting()``, then parse the output as it grows. Raises what the child raised; a
-    child that dies without a result (killed, out of memory, a crash inside SUMO) is a
-    RuntimeError with its exit code."""
-    if started is not None:
-        proc, recv = started.proc, started.conn
-    else:
-        proc, recv = fork_session(session)
+                while_waiting: Callable[[], None] | None) -> tuple[dict, dict, dict]:
+    """:meth:`_Session.run` in a forked child; meanwhile ``while_waiting()``, then parse the
+    output as it grows. Raises what the child raised; a child that dies without a result
+    (killed, out of memory, a crash inside SUMO) is a RuntimeError with its exit code."""
+    proc, recv = fork_session(session)
     try:
-        if (while_waiting is not None and session.end_s - session.begin_s >= WARM_UP_MIN_PERIOD_S
-                and proc.is_alive()):  # nothing to overlap once SUMO is done
+        if while_waiting is not None:
             try:
                 while_waiting()
             except Exception:  # only a head start: the real step does it again and says why
@@ -397,78 +350,15 @@ def fork_session(session: _Session):
 
 
 def fork_is_safe() -> bool:
-    """True with a second core, the fork start method, and this the only Python thread."""
+    """True with the fork start method, this the only Python thread (a fork copies only the
+    calling thread: another could hold a lock) and not a daemonic process (a worker, which may
+    not start children)."""
     import multiprocessing
     import threading
 
-    return ((os.cpu_count() or 1) >= 2 and threading.active_count() == 1
-            and threading.current_thread() is threading.main_thread()
-            and "fork" in multiprocessing.get_all_start_methods())
-
-
-def may_fork_sumo(safe: Callable[[], bool] = fork_is_safe) -> bool:
-    """Whether SUMO may step in a forked child here: fork is safe (``safe()``) and this is not
-    a pool worker (``SBEH_YIELD_COLLECTOR=inline``, or a daemonic process, which cannot fork
-    one of its own)."""
-    import multiprocessing
-
-    return (os.environ.get("SBEH_YIELD_COLLECTOR") != "inline"
-            and not multiprocessing.current_process().daemon and safe())
-
-
-def prelaunch_sumo(key: str) -> None:
-    """Start the SUMO launch the program kept for ``key`` now, where SUMO may fork
-    (:mod:`.prelaunch`)."""
-    from sbeh_yield.traffic import prelaunch
-
-    if may_fork_sumo():
-        prelaunch.start(key, prelaunched_child)
-
-
-def session_spec(session: _Session, work: Path) -> dict:
-    """A session as JSON, its scratch folder ``work`` as :data:`.prelaunch.WORK` (the inverse
-    of :func:`session_from_spec`)."""
-    from sbeh_yield.traffic.prelaunch import WORK
-
-    w = str(work)
-    s = session
-    return {"args": [a.replace(w, WORK) for a in s.args],
-            "session": {"begin_s": s.begin_s, "end_s": s.end_s, "chunk_s": s.chunk_s,
-                        "end_early": s.end_early,
-                        "bump_lanes": None if s.bump_lanes is None else [list(p) for p in s.bump_lanes],
-                        "emission_classes": s.emission_classes,
-                        "err_log": str(s.err_log.relative_to(work)),
-                        "stderr_file": str(s.stderr_file.relative_to(work)),
-                        "sources": [str(f) for f in s.sources.sumo_files],
-                        "fallback": None if s.sources.fallback is None else str(s.sources.fallback)}}
-
-
-def prelaunched_child(conn, record: dict, work: str) -> None:
-    """The SUMO child :mod:`.prelaunch` starts: the kept files into ``work``, then the kept session."""
-    from sbeh_yield import sumo as installed
-    from sbeh_yield.traffic.prelaunch import WORK
-
-    for name, text in record["files"].items():
-        Path(work, name).write_text(text.replace(WORK, work))
-    installed.sumo_home()
-    # libsumo imports traci, traci sumolib, and sumolib.net pyproj (0.08 s here) if it can, for
-    # geo-projections this child never makes: SUMO starts sooner without it (sumolib runs
-    # without pyproj by design). Only this process, which runs SUMO and exits, is affected.
-    sys.modules.setdefault("pyproj", None)
-    _session_child(conn, session_from_spec(record, Path(work)))
-
-
-def session_from_spec(record: dict, work: Path) -> _Session:
-    """The :class:`_Session` a kept launch describes (:func:`session_spec`), in ``work``."""
-    from sbeh_yield.traffic.prelaunch import WORK
-
-    s = record["session"]
-    lanes = None if s["bump_lanes"] is None else tuple(map(tuple, s["bump_lanes"]))
-    return _Session([a.replace(WORK, str(work)) for a in record["args"]], s["begin_s"], s["end_s"],
-                    s["chunk_s"], s["end_early"], lanes, s["emission_classes"], work / s["err_log"],
-                    work / s["stderr_file"],
-                    Sources(tuple(Path(f) for f in s["sources"]),
-                            None if s["fallback"] is None else Path(s["fallback"])))
+    return (threading.active_count() == 1 and threading.current_thread() is threading.main_thread()
+            and "fork" in multiprocessing.get_all_start_methods()
+            and not multiprocessing.current_process().daemon)
 
 
 def _session_child(conn, session: _Session) -> None:
@@ -641,4 +531,4 @@ def locate(ident: str, files: Iterable[Path], mention: bool = False) -> Path | N
     return None
 
 
-__all__ = ["run_sumo", "fork_is_safe", "may_fork_sumo", "prelaunch_sumo", "session_spec", "SumoRun", "SumoLog", "Sources", "sumo_error", "locate", "CHUNK_S"]
+__all__ = ["run_sumo", "fork_is_safe", "SumoRun", "SumoLog", "Sources", "sumo_error", "locate", "CHUNK_S"]

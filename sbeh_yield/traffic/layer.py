@@ -21,26 +21,22 @@ The records are parsed incrementally while SUMO runs (:func:`parse_records`: vec
 the bytes, quote positions and Arrow casts, 0.06 s for a day's 9 MB where a regular
 expression took 0.3 s). Finished crossings go to a scratch file; the tables are built once,
 after SUMO has closed and its freed heap has gone back to the system, so the peak memory does
-not grow with the period. For periods of two hours or more a forked child (no imports: it
-shares the parent's pages; about 33 MB of its own for a day) parses and builds the tables on
-the second core while SUMO steps, and the caller only unpickles them. (Writing each round's
-chunk tables to a file and joining them in the caller was measured: the child's own memory
-fell to 18 MB, the caller's peak rose by 10 MB, above an hour's.)
+not grow with the period. Where the caller asks for it (``fork_sumo``), libsumo steps in a
+forked child and this process parses on the other core meanwhile
+(:func:`sbeh_yield.traffic.driver.run_sumo`).
 
 Speed (``benchmarks/traffic.py``, the district scenario, 2-core VM): a day takes 1.035 of the
 plain ``sumo`` binary's instructions, less than the binary writing the same instant loops
 (1.054: SUMO's XML writer, about 31,000 instructions a record, 65,000 records a day; its CSV
 writer costs more, and 1.28's Parquet output into the one shared file keeps one detector's
 rows). Wall times on that VM: 1.07-1.20 of plain SUMO, libsumo's own being a few % above the
-binary's. The layer's own work is about 0.1 s a day in the caller (0.4 s more when parsing in
-process).
+binary's. The layer's own work is about 0.1 s a day beside the parsing (0.4 s a day).
 """
 
 from __future__ import annotations
 
 import html
 import math
-import os
 import pickle
 import shutil
 import tempfile
@@ -62,15 +58,6 @@ from sbeh_yield.inputs.validate import check_period, check_seed
 CHUNK_S = 600.0
 #: New output [bytes] that makes a parsing round (about 1,800 records; the rest at the end).
 POLL_BYTES = 1 << 18
-#: Parse and build tables in a forked child on the second core while SUMO steps, for periods
-#: of at least ``PARALLEL_MIN_PERIOD_S`` [s]; it parses rounds of ``COLLECTOR_POLL_BYTES``.
-PARALLEL_COLLECTOR = True
-PARALLEL_MIN_PERIOD_S = 2 * 3600.0
-COLLECTOR_POLL_BYTES = 1 << 20  # 256 KB: 0.75 s of child CPU a day, 1 MB: 0.47 s, same memory
-#: Periods without a collector, with work to overlap (``run_traffic(while_waiting=...)``):
-#: libsumo steps in a forked copy of the process while this one does that work and parses the
-#: output (:func:`sbeh_yield.traffic.driver.run_sumo`).
-FORK_SUMO = True
 #: Axles beyond the last record (vehicle left the network on the bump) move at least this [m/s].
 MIN_EXTRAPOLATION_SPEED_MPS = 0.1
 
@@ -132,7 +119,8 @@ def sumo_args(scenario, prepared, seed: int, begin_s: float, end_s: float,
 def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] | None = None,
                 begin_s: float | None = None, end_s: float | None = None, classes=None,
                 e1_file: Path | None = None, cache_dir: Path | None = None,
-                while_waiting: Callable[[], None] | None = None) -> TrafficResult:
+                fork_sumo: bool = False, while_waiting: Callable[[], None] | None = None
+                ) -> TrafficResult:
     """Simulate ``scenario`` with ``seed`` and return every crossing and axle.
 
     Parameters
@@ -149,10 +137,13 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
         Vehicle classes (default: :func:`sbeh_yield.inputs.vehicles.load_vehicle_classes`).
     e1_file : Path, optional
         Also put an E1 induction loop at every detector and write its output here (for tests).
+    fork_sumo : bool
+        libsumo steps in a forked copy of this process while this one parses its output (the
+        batch chooses it once, :func:`sbeh_yield.batch.run.fork_sumo`; the caller makes sure a
+        fork is safe, :func:`sbeh_yield.traffic.driver.fork_is_safe`). False: SUMO steps here.
     while_waiting : callable, optional
-        Work to do while SUMO runs (the batch loads the harvest's kernels there): libsumo then
-        steps in a forked copy of this process (:data:`FORK_SUMO`) and this is called once
-        meanwhile; its errors are ignored. Without it SUMO steps in this process.
+        With ``fork_sumo``: work done once while SUMO runs (the batch loads the harvest's
+        kernels there); its errors are ignored.
 
     Notes
     -----
@@ -181,27 +172,21 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
                                    e1_file)
         args = sumo_args(scenario, prepared, seed, begin, end, (det_file,))
         reader = InstantReader(out_file, prepared.detectors, spill=work / "crossings.pkl")
-        collector = _ForkCollector.maybe(reader, scenario, classes, seed, work, end - begin)
         run = driver.run_sumo(args, begin, end, reader=reader, work=work,
                               sources=driver.Sources.of(scenario), detectors=prepared.detectors,
-                              collector=collector, poll_bytes=POLL_BYTES, chunk_s=CHUNK_S,
-                              progress=progress,
-                              fork=collector is None and while_waiting is not None and _fork_sumo(),
-                              while_waiting=while_waiting)
+                              poll_bytes=POLL_BYTES, chunk_s=CHUNK_S, progress=progress,
+                              fork=fork_sumo, while_waiting=while_waiting)
     finally:
         shutil.rmtree(work, ignore_errors=True)
-    tables = run.tables
-    if tables is None:
-        tables = build_tables(run.records, scenario, classes, seed, run.type_info)
-        run.records = None
+    tables = build_tables(run.records, scenario, classes, seed, run.type_info)
+    run.records = None
     crossings, axles, after_end = drop_after_end(*tables, end)
     stats = {"crossings": len(crossings), "axles": len(axles),
              "dropped_unclassified": crossings.attrs.get("dropped_unclassified", 0),
              "crossings_after_end": after_end,
              "depart_speed_capped": prepared.stats.get("depart_speed_capped", 0),
              "config_options_dropped": prepared.stats.get("config_options_dropped", []),
-             "prepared_digest": prepared.digest,
-             "collector_private_mb": run.collector_private_mb, **run.stats}
+             "prepared_digest": prepared.digest, **run.stats}
     return TrafficResult(crossings=crossings, axles=axles, seed=int(seed), begin_s=begin,
                          end_s=end, vehicles_inserted=run.stats["vehicles_inserted"],
                          teleports=run.stats["teleports"],
@@ -226,146 +211,6 @@ def drop_after_end(crossings: pd.DataFrame, axles: pd.DataFrame, end_s: float
     ax["crossing_index"] = renum[ax["crossing_index"].to_numpy()]
     cr.attrs = attrs
     return cr, ax, int(late.sum())
-
-
-class _ForkCollector:
-    """Parses the output and builds chunk tables in a forked child, on the second core, while
-    SUMO steps (libsumo keeps the GIL during ``simulationStep``: a thread would not overlap).
-
-    A fork shares the parent's modules and data (no imports, little private memory); it is
-    made before ``libsumo.start``, so no SUMO thread exists yet. Commands go down a pipe; the
-    tables come back in a pickle file, an error as the exception itself.
-    """
-
-    def __init__(self, reader: "InstantReader", build: Callable, work: Path):
-        import multiprocessing
-
-        ctx = multiprocessing.get_context("fork")
-        self.result = work / "collector.tables.pkl"
-        self.conn, child = ctx.Pipe()
-        self.proc = ctx.Process(target=_collector_child, args=(child, reader, build, self.result),
-                                daemon=True)
-        self.proc.start()
-        child.close()
-        self.count = 0
-        self.error: BaseException | None = None
-        self.private_mb = None  # the child's own memory [MB] (not shared with this process)
-        self.output, self._sent_size, self._sent_types = reader.path, 0, -1
-
-    @classmethod
-    def maybe(cls, reader, scenario, classes, seed: int, work: Path, period_s: float):
-        """A collector when ``PARALLEL_COLLECTOR``, the period is long enough, there is a
-        second core, fork (POSIX) and no other Python thread (a fork copies only the calling
-        thread: a dask worker's threads could hold locks); else None (parse in process)."""
-        inline = os.environ.get("SBEH_YIELD_COLLECTOR") == "inline"  # a pool fills the cores
-        if (not PARALLEL_COLLECTOR or inline or period_s < PARALLEL_MIN_PERIOD_S
-                or not _fork_is_safe()):
-            return None
-        try:
-            return cls(reader, lambda rec, ti: chunk_tables(rec, scenario, classes, seed, ti),
-                       work)
-        except OSError:
-            return None
-
-    def _drain(self, block: bool = False):
-        """Read the child's messages; the last one, or None if it died."""
-        msg = ("count", self.count)
-        try:
-            while block or self.conn.poll():
-                msg = self.conn.recv()
-                if msg[0] == "count":
-                    self.count = msg[1]
-                elif msg[0] == "error":
-                    self.error = msg[1]
-                if block and msg[0] != "count":
-                    break
-        except (EOFError, OSError):
-            return None
-        return msg
-
-    def submit(self, final: bool, type_info: dict) -> None:
-        """Ask for a parsing round once ``COLLECTOR_POLL_BYTES`` are new (the whole rest if
-        ``final``), with the vehicle types known now (only when new)."""
-        size = self.output.stat().st_size if self.output.exists() else 0
-        if final or size - self._sent_size >= COLLECTOR_POLL_BYTES:
-            types = None if len(type_info) == self._sent_types else dict(type_info)
-            self._sent_size, self._sent_types = size, len(type_info)
-            try:
-                self.conn.send((final, types))
-            except OSError:  # the child died: finish() returns None
-                pass
-        self._drain()
-
-    def finish(self) -> tuple[pd.DataFrame, pd.DataFrame] | None:
-        """The child's tables; raise what it raised; None if it failed."""
-        msg = self._drain(block=True) if self.error is None else ("error", self.error)
-        if self.error is not None:
-            raise self.error
-        if msg is None or msg[0] != "done":
-            return None
-        self.private_mb = msg[1]
-        with open(self.result, "rb") as fh:
-            return pickle.load(fh)
-
-    def close(self) -> None:
-        self.conn.close()
-        if self.proc.is_alive():
-            self.proc.kill()
-        self.proc.join()
-
-
-def _fork_sumo() -> bool:
-    """Whether libsumo steps in a forked child (:data:`FORK_SUMO` and
-    :func:`sbeh_yield.traffic.driver.may_fork_sumo`, with this module's :func:`_fork_is_safe`)."""
-    from sbeh_yield.traffic.driver import may_fork_sumo
-
-    return FORK_SUMO and may_fork_sumo(_fork_is_safe)
-
-
-def _fork_is_safe() -> bool:
-    """:func:`sbeh_yield.traffic.driver.fork_is_safe` (here, so that tests can replace it)."""
-    from sbeh_yield.traffic.driver import fork_is_safe
-
-    return fork_is_safe()
-
-
-def _private_mb() -> float | None:
-    """This process's private (unshared) resident memory [MB]; None where unknown."""
-    try:
-        with open("/proc/self/smaps_rollup") as fh:
-            kb = sum(int(line.split()[1]) for line in fh if line.startswith("Private_"))
-        return kb / 1024.0
-    except (OSError, ValueError, IndexError):
-        return None
-
-
-def _collector_child(conn, reader: "InstantReader", build: Callable, result: Path) -> None:
-    """The forked collector: parse and build a chunk of tables per command, all at the end."""
-    reader.spill = None  # the child's memory holds its finished chunks
-    chunks: list[tuple[pd.DataFrame, pd.DataFrame]] = []
-    type_info: dict = {}
-    try:
-        while True:
-            final, types = conn.recv()
-            type_info = type_info if types is None else types
-            reader.poll(final=final)
-            if reader.parts:
-                chunks.append(build(reader.result(), type_info))
-                reader.parts.clear()
-            if final:
-                with open(result, "wb") as fh:
-                    pickle.dump(finish_tables(chunks or [build(reader.result(), type_info)]),
-                                fh, protocol=pickle.HIGHEST_PROTOCOL)
-                conn.send(("done", _private_mb()))
-                return
-            conn.send(("count", reader.count))
-    except EOFError:  # the parent went away
-        return
-    except BaseException as err:  # raised in the parent, after SUMO is closed
-        try:
-            conn.send(("error", err))
-        except Exception:  # not picklable: its text
-            conn.send(("error", RuntimeError(f"{type(err).__name__}: {err}")))
 
 
 # --- reading the instant loop records --------------------------------------------------------
