@@ -43,7 +43,9 @@ def load_scenario(path: str | Path) -> "Scenario":
     -------
     Scenario
         Its ``bumps`` DataFrame (``bump_id, edge, pos_m, lanes, design, crossing_speed_kmh,
-        crossing_speed_mps, ...``), files, period ``begin_s``/``end_s`` [s] and seeds.
+        crossing_speed_mps, ...``), files, period ``begin_s``/``end_s`` [s], seeds, day types,
+        designs and the assessment's tables (``uncertainty``, ``traffic_factors``,
+        ``hourly_profile``), every one parsed and checked.
     """
     from sbeh_yield.inputs.scenario import load_scenario as _load
 

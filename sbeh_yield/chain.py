@@ -42,11 +42,14 @@ def check_drive(drive: str) -> str:
     return drive
 
 
-def bump_designs(bumps: pd.DataFrame, override: str | None = None) -> dict[str, Design]:
-    """Design per bump id: the bump table's ``design`` column, or ``override`` for every bump."""
+def bump_designs(bumps: pd.DataFrame, override: str | None = None,
+                 loaded: Mapping[str, Design] | None = None) -> dict[str, Design]:
+    """Design per bump id: the bump table's ``design`` column, or ``override`` for every bump;
+    those in ``loaded`` (``Scenario.designs``: by name) are not read again."""
     names = {row.bump_id: (override or row.design) for row in bumps.itertuples()}
-    loaded = {name: load_design(name) for name in sorted(set(names.values()))}
-    return {bump: loaded[name] for bump, name in names.items()}
+    known = dict(loaded or {})
+    designs = {name: known.get(name) or load_design(name) for name in sorted(set(names.values()))}
+    return {bump: designs[name] for bump, name in names.items()}
 
 
 @dataclass

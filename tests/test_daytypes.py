@@ -38,18 +38,18 @@ def with_day_types(folder, text):
 
 
 def test_campus_day_types(campus):
-    dts = daytypes.load_day_types(campus)
+    dts = campus.day_types
     assert list(dts) == ["weekday", "saturday", "sunday", "holiday"]
     assert sum(d.days_per_year for d in dts.values()) == 365
     assert dts["weekday"].scale == 1.0 and dts["weekday"].route_files is None
     assert dts["holiday"].route_files == ((CAMPUS / "traffic.rou.xml").resolve(),)
     assert 0 < dts["sunday"].scale < dts["saturday"].scale < 1
-    assert "day_types" in campus.raw["sources"]
+    assert "day_types" in campus.sources
 
 
 def test_no_table_is_one_day_type_of_365_days(folder):
     sc = with_day_types(folder, "")
-    assert daytypes.load_day_types(sc) == {"day": daytypes.DayType("day", 365.0)}
+    assert sc.day_types == {"day": daytypes.DayType("day", 365.0)}
 
 
 @pytest.mark.parametrize("text, field", [
@@ -63,15 +63,14 @@ def test_no_table_is_one_day_type_of_365_days(folder):
     ("[day_types]\nweekday = 3", "day_types.weekday"),
 ])
 def test_bad_day_types_name_file_and_field(folder, text, field):
-    sc = with_day_types(folder, text)
-    with pytest.raises(InputError) as err:
-        daytypes.load_day_types(sc)
+    with pytest.raises(InputError) as err:  # when the scenario loads
+        with_day_types(folder, text)
     assert err.value.field == field and err.value.file.endswith("scenario.toml")
     assert "\n" not in str(err.value)
 
 
 def test_select(campus):
-    dts = daytypes.load_day_types(campus)
+    dts = campus.day_types
     assert [d.name for d in daytypes.select(dts, None)] == ["weekday"]
     assert [d.name for d in daytypes.select(dts, "all")] == list(dts)
     assert [d.name for d in daytypes.select(dts, "sunday, weekday,sunday")] == ["sunday", "weekday"]
@@ -81,7 +80,7 @@ def test_select(campus):
 
 
 def test_scaled_configuration_keeps_the_scenario_options(campus, tmp_path):
-    dts = daytypes.load_day_types(campus)
+    dts = campus.day_types
     sc = daytypes.scenario_for(campus, dts["holiday"], tmp_path)
     assert sc.route_files == dts["holiday"].route_files and sc.net_file == campus.net_file
     opts, original = sc.sumo_options, campus.sumo_options

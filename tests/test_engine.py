@@ -12,7 +12,6 @@ import shutil
 import pandas as pd
 import pytest
 
-from sbeh_yield.inputs import daytypes
 from sbeh_yield.batch import engine, store as unit_store, units as unit_plan
 from sbeh_yield.cli.main import main
 from sbeh_yield.errors import InputError
@@ -133,7 +132,7 @@ def test_changed_inputs_make_new_keys(tmp_path):
     sc = load_scenario(sc_dir)
 
     def keys(scenario, **kw):
-        types = daytypes.load_day_types(scenario)
+        types = scenario.day_types
         args = dict(day_types=[types["weekday"], types["holiday"]], seeds=[1], designs=[None], drive="mmr",
                     begin_s=0.0, end_s=3600.0)
         args.update(kw)

@@ -3,7 +3,6 @@
 import dataclasses
 import math
 import shutil
-from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
@@ -74,7 +73,7 @@ def test_scenario_table_overrides_the_defaults(tmp_path):
     shutil.copytree(CAMPUS, folder)
     with (folder / "scenario.toml").open("a") as fh:
         fh.write("\n[uncertainty]\ndemand_pct = 25.0\n[uncertainty.model]\nmechanical_damping_ratio = 12.5\n")
-    u = ex.uncertainty_for_scenario(load_scenario(folder))
+    u = load_scenario(folder).uncertainty
     base = ex.load_uncertainty()
     assert u.demand_pct == 25.0 and u.model_pct["mechanical_damping_ratio"] == 12.5
     assert u.speed_pct == base.speed_pct  # not overridden
@@ -83,9 +82,8 @@ def test_scenario_table_overrides_the_defaults(tmp_path):
 
 
 def test_bad_value_in_a_scenario_names_its_file(tmp_path):
-    scenario = SimpleNamespace(raw={"uncertainty": {"interannual_pct": 250}}, toml_path=tmp_path / "scenario.toml")
     with pytest.raises(InputError, match=r"scenario\.toml: uncertainty\.interannual_pct: must be a percentage"):
-        ex.uncertainty_for_scenario(scenario)
+        ex.parse_uncertainty({"interannual_pct": 250}, file=tmp_path / "scenario.toml", base=ex.load_uncertainty())
 
 
 # --- budget and Monte Carlo ------------------------------------------------------------------

@@ -22,7 +22,6 @@ from sbeh_yield import bounds
 from sbeh_yield.batch import units as engine  # plan_units, unit_key, prepared_digest
 from sbeh_yield.cli.main import main
 from sbeh_yield.errors import InputError
-from sbeh_yield.inputs import daytypes
 from sbeh_yield.inputs.design import load_design
 from sbeh_yield.inputs.scenario import load_scenario
 from sbeh_yield.inputs.validate import MAX_SEED, check_seed
@@ -201,7 +200,7 @@ def test_prepared_digest_is_stable_and_names_the_content(own_cache, tmp_path):
 
 def test_unit_key_covers_the_prepared_files(own_cache):
     sc = load_scenario(CAMPUS)
-    types = daytypes.load_day_types(sc)
+    types = sc.day_types
     args = dict(day_types=[types["weekday"]], seeds=[1], designs=[None], drive="mmr", begin_s=BEGIN_S, end_s=END_S)
     (unit,) = engine.plan_units(sc, **args)
     assert unit.prepared == engine.prepared_digest(sc, types["weekday"])
@@ -227,7 +226,7 @@ def test_store_is_not_fooled_by_a_damaged_cache(own_cache, tmp_path, campus):
     # a lying store folder is not found for the true content: a unit's key names its prepared files
     (unit,) = first.units
     assert engine.unit_key(replace(unit, prepared="0" * 64), load_scenario(campus),
-                           daytypes.load_day_types(load_scenario(campus))[unit.day_type]) != unit.key
+                           load_scenario(campus).day_types[unit.day_type]) != unit.key
 
 
 def test_unusable_cache_folder_falls_back_with_one_warning(tmp_path, monkeypatch):

@@ -122,9 +122,8 @@ def test_no_fork_beside_another_thread():
     (LocalEngine(1), 1, FORK_MIN_PERIOD_S - 1.0, False),  # mostly the network load: nothing to overlap
     (LocalEngine(1), 1, FORK_MIN_PERIOD_S, True)])
 def test_the_batch_forks_sumo_only_where_a_unit_runs_here_with_work_to_overlap(engine, units, period_s, forked):
-    if not driver.fork_is_safe():  # an idle thread an earlier test left behind
-        pytest.skip("another thread in this process")
-    assert fork_sumo(engine, units, period_s) is (forked and cores() >= 2)
+    assert fork_sumo(engine, units, period_s, fork_safe=lambda: True) is (forked and cores() >= 2)
+    assert fork_sumo(engine, units, period_s, fork_safe=lambda: False) is False
 
 
 def test_the_choice_reaches_every_unit(tmp_path, monkeypatch):

@@ -262,7 +262,7 @@ def campus(tmp_path_factory):
     from sbeh_yield.output.report_inputs import report_inputs, result_tables
 
     result = run_scenario(REPO / "scenarios" / "campus", seeds=1, begin_s=25200, end_s=28800)
-    tables, prov, notes = report_inputs(result_tables(result), result.provenance,
+    tables, prov, notes = report_inputs(result_tables(result), result.provenance, scenario=result.scenario,
                                         latitude_deg=42.09, longitude_deg=-75.97)
     path = render_report(tables, tmp_path_factory.mktemp("campus") / "report.html", provenance=prov, notes=notes)
     return result, tables, path

@@ -3,7 +3,6 @@
 import dataclasses
 import math
 import shutil
-from types import SimpleNamespace
 
 import numpy as np
 import pandas as pd
@@ -46,17 +45,20 @@ def test_defaults_load_and_average_one():
     ({"growth_pct_per_yr": 1}, "traffic_factors.growth_pct_per_yr", "unknown key"),
 ])
 def test_bad_factors_are_one_line_naming_file_and_field(table, field, text):
-    scenario = SimpleNamespace(raw={"traffic_factors": table}, toml_path="city/scenario.toml")
     with pytest.raises(InputError) as err:
-        seasons.factors_for_scenario(scenario)
+        _scenario_factors(table, "city/scenario.toml")
     msg = str(err.value)
     assert "\n" not in msg and msg.startswith(f"city/scenario.toml: {field}:") and text in msg
 
 
+def _scenario_factors(table, file):
+    """A scenario's ``[traffic_factors]`` over the defaults, as the scenario's loader parses it."""
+    return seasons.parse_traffic_factors(table, file=file, base=seasons.load_traffic_factors(), where="traffic_factors")
+
+
 def test_month_factors_within_tolerance_are_accepted():
     ok = [1.0] * 11 + [1.0 + 12 * 0.004]  # mean 1.004
-    f = seasons.factors_for_scenario(SimpleNamespace(raw={"traffic_factors": {"month_factors": ok}},
-                                                     toml_path="s.toml"))
+    f = _scenario_factors({"month_factors": ok}, "s.toml")
     assert f.month_factors[-1] == pytest.approx(1.048)
     assert f.growth_pct_per_year == seasons.load_traffic_factors().growth_pct_per_year
 
@@ -68,8 +70,8 @@ def test_scenario_file_with_all_three_tables_loads(tmp_path):
         fh.write('\n[traffic_factors]\nlife_years = 15\n[hourly_profile]\nname = "urban-weekend"\n'
                  '[uncertainty]\ndemand_pct = 20\n')
     sc = load_scenario(folder)
-    assert seasons.factors_for_scenario(sc).life_years == 15
-    assert profiles.profile_for_scenario(sc).name == "urban-weekend"
+    assert sc.traffic_factors.life_years == 15
+    assert sc.hourly_profile.name == "urban-weekend"
 
 
 # --- month by hour and lifetime -----------------------------------------------------------------
@@ -117,11 +119,9 @@ def test_profile_files_validate():
     for p in ps.values():
         assert sum(p.shares) == pytest.approx(1.0) and p.source
     with pytest.raises(InputError, match=r"s\.toml: hourly_profile\.shares_pct: the 24 shares must add up to 100"):
-        profiles.profile_for_scenario(SimpleNamespace(raw={"hourly_profile": {"shares_pct": [5.0] * 24}},
-                                                      toml_path="s.toml", name="s"))
+        profiles.parse_hourly_profile({"shares_pct": [5.0] * 24}, file="s.toml", scenario_name="s")
     with pytest.raises(InputError, match=r"hourly_profile\.name: unknown profile"):
-        profiles.profile_for_scenario(SimpleNamespace(raw={"hourly_profile": {"name": "nope"}},
-                                                      toml_path="s.toml", name="s"))
+        profiles.parse_hourly_profile({"name": "nope"}, file="s.toml", scenario_name="s")
 
 
 def test_window_share_sums_the_hours_pro_rata():

@@ -4,7 +4,8 @@ An engine runs ``work(unit, progress)`` for each unit and yields ``(unit, result
 finish; the caller writes each into the store (:mod:`sbeh_yield.batch.store`) at once, so an
 interrupted study loses only the units that were running. ``work`` is a module-level function
 (so that it pickles to the workers by reference), :func:`sbeh_yield.batch.run.run_unit` for a
-scenario run.
+scenario run. Within :meth:`session` every batch of work runs on the same workers (the units,
+then the assessment's tasks per bump), started once.
 
 - :class:`LocalEngine`: a ``ProcessPoolExecutor`` (spawn) over the machine's cores, numba
   threads per worker set so that workers x threads <= cores; one unit runs in process.
@@ -20,6 +21,7 @@ have the same package installed; results travel back to the caller, who writes t
 from __future__ import annotations
 
 import contextlib
+import functools
 import os
 import socket
 import sys
@@ -145,21 +147,25 @@ class LocalEngine:
     def run(self, units: list[Unit], work: Callable, progress: Callable | None = None
             ) -> Iterator[tuple[Unit, tuple]]:
         """Yield ``(unit, work(unit))`` as units finish (one worker: in this process, in order)."""
-        n = self.size(len(units))
-        if self.runs_here(len(units)):
-            for u in units:
-                report = None if progress is None else (lambda t, c, s=u.seed: progress(s, t, c))
-                yield u, execute(work, u, progress=report)
+        with self.session(len(units)) as run:
+            yield from run(units, work, progress)
+
+    @contextlib.contextmanager
+    def session(self, n_units: int):
+        """Yield ``run(items, work, progress=None)``, which submits ``items`` at once and returns
+        an iterator of ``(item, work(item))`` as they finish; every call runs on the same pool of
+        :meth:`size` workers, or in this process, in order, when :meth:`runs_here`."""
+        if self.runs_here(n_units):
+            yield _run_here
             return
         import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor, as_completed  # 0.03 s: only for a pool
+        from concurrent.futures import ProcessPoolExecutor  # 0.03 s: only for a pool
 
+        n = self.size(n_units)
         pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"),
                                    initializer=_init_pool_worker, initargs=(numba_threads(n),))
         try:
-            futures = {pool.submit(_pool_task, work, u): u for u in units}
-            for fut in as_completed(futures):
-                yield futures[fut], fut.result()
+            yield functools.partial(_run_on_pool, pool)
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
 
@@ -204,10 +210,14 @@ class DaskEngine:
     def run(self, units: list[Unit], work: Callable, progress: Callable | None = None
             ) -> Iterator[tuple[Unit, tuple]]:
         """Yield ``(unit, work(unit))`` as the cluster finishes them."""
-        from distributed import as_completed as dask_completed
-
         if not units:
             return
+        with self.session(len(units)) as run:
+            yield from run(units, work, progress)
+
+    @contextlib.contextmanager
+    def session(self, n_units: int):
+        """Yield ``run(items, work, progress=None)`` as :meth:`LocalEngine.session`, on one client."""
         with self.client() as client:
             client.wait_for_workers(1, timeout=120)
             try:
@@ -218,15 +228,53 @@ class DaskEngine:
             for w in info.values():
                 per_host[w["host"]] = per_host.get(w["host"], 0) + 1
             workers_per_host = {addr: per_host[w["host"]] for addr, w in info.items()}
-            futures = client.map(_dask_task, units, work=work, workers_per_host=workers_per_host, pure=False)
-            by_key = {f.key: u for f, u in zip(futures, units)}
-            try:
-                for fut in dask_completed(futures):
-                    result = fut.result()
-                    yield by_key[fut.key], result
-                    fut.release()
-            finally:
-                client.cancel([f for f in futures if not f.done()])
+            yield functools.partial(_run_on_cluster, client, workers_per_host)
+
+
+def _run_here(items: list, work: Callable, progress: Callable | None = None) -> Iterator[tuple]:
+    """Each item in this process, in order (``progress(seed, sim_time_s, crossings)`` for units)."""
+    for u in items:
+        report = None if progress is None else (lambda t, c, s=u.seed: progress(s, t, c))
+        yield u, execute(work, u, progress=report)
+
+
+def _run_on_pool(pool, items: list, work: Callable, progress: Callable | None = None) -> Iterator[tuple]:
+    """Submit every item to ``pool`` now; an iterator of ``(item, result)`` as they finish."""
+    futures = {pool.submit(_pool_task, work, u): u for u in items}
+    return _pool_results(futures)
+
+
+def _pool_results(futures: dict) -> Iterator[tuple]:
+    from concurrent.futures import as_completed
+
+    try:
+        for fut in as_completed(futures):
+            yield futures[fut], fut.result()
+    finally:
+        for fut in futures:
+            fut.cancel()
+
+
+def _run_on_cluster(client, workers_per_host: dict, items: list, work: Callable,
+                    progress: Callable | None = None) -> Iterator[tuple]:
+    """Submit every item to the cluster now; an iterator of ``(item, result)`` as they finish."""
+    futures = client.map(_dask_task, items, work=work, workers_per_host=workers_per_host, pure=False) \
+        if items else []
+    return _cluster_results(client, futures, {f.key: u for f, u in zip(futures, items)})
+
+
+def _cluster_results(client, futures: list, by_key: dict) -> Iterator[tuple]:
+    from distributed import as_completed as dask_completed
+
+    if not futures:
+        return
+    try:
+        for fut in dask_completed(futures):
+            result = fut.result()
+            yield by_key[fut.key], result
+            fut.release()
+    finally:
+        client.cancel([f for f in futures if not f.done()])
 
 
 def make_engine(engine: str | object = "local", *, workers: int | None = None, scheduler=None):

@@ -2,8 +2,9 @@
 
 A run is a batch of units (:mod:`sbeh_yield.batch.units`), one per (seed, day type, design):
 :func:`run_unit` runs one (SUMO traffic of its day type, then :class:`sbeh_yield.chain.ModelChain`);
-:func:`run_scenario` plans the batch, runs the units missing from the store on an engine (a
-local process pool by default, Dask on a cluster), writes each unit's Parquet partition as it
+:func:`run_scenario` loads and checks the scenario once (every input, before any work), plans
+the batch, runs the units missing from the store on an engine (a local process pool by default,
+Dask on a cluster) with the loaded scenario, writes each unit's Parquet partition as it
 finishes, and combines the partitions into one :class:`sbeh_yield.results.RunResult` (with the
 summaries across seeds and the yearly budget). A unit's traffic tables are kept in the store
 (``<store>/traffic/<key>/``) as soon as SUMO is done, before the harvest: a unit that fails
@@ -32,10 +33,10 @@ from sbeh_yield.budgets import energy as budget
 from sbeh_yield.budgets.annual import annual_budget
 from sbeh_yield.chain import ModelChain, bump_designs, check_drive
 from sbeh_yield.errors import InputError
-from sbeh_yield.hashing import code_digest, file_digest, text_digest
+from sbeh_yield.hashing import code_digest, text_digest
 from sbeh_yield.inputs import daytypes
 from sbeh_yield.inputs.design import design_path
-from sbeh_yield.inputs.scenario import load_scenario
+from sbeh_yield.inputs.scenario import Scenario, load_scenario
 from sbeh_yield.inputs.validate import check_period, check_seed_count
 from sbeh_yield.output.parquet import write_parquet
 from sbeh_yield.results import RunResult
@@ -49,19 +50,20 @@ TRAFFIC_PARTS = ("crossings", "axles")
 FORK_MIN_PERIOD_S = 60.0
 
 
-def fork_sumo(runner, n_units: int, period_s: float) -> bool:
+def fork_sumo(runner, n_units: int, period_s: float, *, fork_safe: Callable[[], bool] | None = None) -> bool:
     """The batch's one execution choice: whether its units' SUMO steps in a forked child while
     the process running the unit loads the harvest kernel and parses SUMO's output.
 
     Yes when the units run in this process (a pool's or a cluster's workers fill the cores
     already), there is a second core, a fork is safe here
-    (:func:`sbeh_yield.traffic.driver.fork_is_safe`) and the period has work to overlap
-    (:data:`FORK_MIN_PERIOD_S`); else SUMO steps in the process that runs the unit.
+    (``fork_safe()``, default :func:`sbeh_yield.traffic.driver.fork_is_safe`) and the period has
+    work to overlap (:data:`FORK_MIN_PERIOD_S`); else SUMO steps in the process that runs the unit.
     """
     from sbeh_yield.traffic.driver import fork_is_safe
 
     runs_here = getattr(runner, "runs_here", lambda n: False)(n_units)
-    return runs_here and eng.cores() >= 2 and period_s >= FORK_MIN_PERIOD_S and fork_is_safe()
+    return (runs_here and eng.cores() >= 2 and period_s >= FORK_MIN_PERIOD_S
+            and (fork_safe or fork_is_safe)())
 
 
 def choose_seeds(scenario, n: int | None) -> tuple[int, ...]:
@@ -96,14 +98,17 @@ def traffic_key(unit: Unit, scenario, day_type) -> str:
     return unit_key(replace(unit, design=None, drive="traffic", key=""), scenario, day_type)
 
 
-def run_unit(unit, progress: Callable[[float, int], None] | None = None,
-             traffic_store: str | None = None, fork: bool = False) -> tuple[dict[str, pd.DataFrame], dict]:
+def run_unit(unit, progress: Callable[[float, int], None] | None = None, *, scenario: Scenario,
+             designs: dict, traffic_store: str | None = None, fork: bool = False
+             ) -> tuple[dict[str, pd.DataFrame], dict]:
     """One unit end to end: SUMO traffic of its day type, then the model chain.
 
     Parameters
     ----------
     unit : :class:`sbeh_yield.batch.units.Unit`
     progress : ``progress(sim_time_s, crossings_so_far)`` during the SUMO run.
+    scenario : the batch's scenario, loaded once by :func:`run_scenario`.
+    designs : ``{unit design choice: {bump_id: Design}}`` of the batch.
     traffic_store : folder where the unit's traffic tables are kept once SUMO is done (and
         found again); None: not kept.
     fork : SUMO steps in a forked child while this process loads the harvest kernel
@@ -119,10 +124,8 @@ def run_unit(unit, progress: Callable[[float, int], None] | None = None,
         traffic layer's accounting, :attr:`TrafficResult.stats`) and ``sumo_log`` (SUMO's
         warnings and errors by kind, :meth:`sbeh_yield.traffic.driver.SumoLog.summary`).
     """
-    scenario = _scenario(unit.scenario_dir)
-    day_type = daytypes.load_day_types(scenario)[unit.day_type]
-    chain = ModelChain(bump_designs(scenario.bumps, unit.design), unit.drive,
-                       labels={"day_type": unit.day_type}, label_design=True)
+    day_type = scenario.day_types[unit.day_type]
+    chain = ModelChain(designs[unit.design], unit.drive, labels={"day_type": unit.day_type}, label_design=True)
     crossings, axles, stats = _traffic(unit, scenario, day_type, progress, traffic_store, fork,
                                        chain.warm_up)
     cr = crossings.copy()
@@ -130,34 +133,6 @@ def run_unit(unit, progress: Callable[[float, int], None] | None = None,
     cr.insert(1, "day_type", unit.day_type)
     frames = {"crossings": cr, **chain.run(axles, cr, begin_s=unit.begin_s, end_s=unit.end_s, seed=unit.seed)}
     return frames, {**stats, "crossings": len(cr), "axles": len(frames["axles"])}
-
-
-#: The scenario this process loaded last, by folder and the digests of the files that define it:
-#: a unit run in the process that planned it (or the next unit of a worker) does not read and
-#: check the scenario and its network again (0.1-0.3 s each on campus).
-_LOADED: dict = {}
-
-
-def _scenario_key(scenario_dir) -> tuple:
-    folder = Path(scenario_dir)
-    toml = folder / "scenario.toml" if folder.is_dir() else folder
-    loaded = _LOADED.get("scenario")
-    files = [toml] if loaded is None else [loaded.toml_path, loaded.bump_file, loaded.net_file,
-                                            *loaded.route_files, *loaded.additional_files,
-                                            *([loaded.sumo_config] if loaded.sumo_config else [])]
-    return (str(folder.resolve()), tuple(file_digest(f) for f in files))
-
-
-def _scenario(scenario_dir):
-    """:func:`load_scenario`, once per process while its files stay the same."""
-    loaded = _LOADED.get("scenario")
-    if loaded is not None and _LOADED.get("key") == _scenario_key(scenario_dir):
-        return loaded
-    scenario = load_scenario(scenario_dir)
-    _LOADED.clear()
-    _LOADED["scenario"] = scenario
-    _LOADED["key"] = _scenario_key(scenario_dir)
-    return scenario
 
 
 def _traffic(unit, scenario, day_type, progress, traffic_store, fork: bool, while_waiting
@@ -224,7 +199,7 @@ def combine(store: UnitStore, units: Sequence, day_types: dict) -> dict[str, pd.
     return out
 
 
-def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
+def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = None,
                  design: str | Sequence[str] | None = None, drive: str = "mmr",
                  progress: Callable[[int, float, int], None] | None = None,
                  begin_s: float | None = None, end_s: float | None = None,
@@ -235,7 +210,7 @@ def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
 
     Parameters
     ----------
-    scenario_dir : folder with ``scenario.toml``.
+    scenario_dir : folder with ``scenario.toml`` (or a loaded :class:`~sbeh_yield.inputs.scenario.Scenario`).
     seeds : number of seeds to run (default: all the scenario lists).
     design : design name or path for every bump, or several (one batch each); default: each bump's own.
     drive : ``"mmr"`` or ``"rigid"``.
@@ -250,15 +225,17 @@ def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
     on_unit : ``on_unit(done, total, unit, stats)`` after each unit (``stats`` None if reused).
     """
     check_drive(drive)
-    scenario = _scenario(scenario_dir)
+    if seeds is not None:
+        check_seed_count(seeds)  # before anything is read or made
+    runner = eng.make_engine(engine, workers=workers, scheduler=scheduler)
+    scenario = scenario_dir if isinstance(scenario_dir, Scenario) else load_scenario(scenario_dir)
     seed_list = choose_seeds(scenario, seeds)
-    all_types = daytypes.load_day_types(scenario)
+    all_types = scenario.day_types
     chosen = daytypes.select(all_types, day_types)
     choices = _design_choices(design)
-    sets = {c: bump_designs(scenario.bumps, c) for c in choices}
+    sets = {c: bump_designs(scenario.bumps, c, scenario.designs) for c in choices}
     begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
                               scenario.end_s if end_s is None else end_s)
-    runner = eng.make_engine(engine, workers=workers, scheduler=scheduler)
     units = plan_units(scenario, chosen, seed_list, choices, drive, begin, end)
     with tempfile.TemporaryDirectory(prefix="sbeh-store-") as tmp:
         st = UnitStore(store if store is not None else tmp)
@@ -272,7 +249,7 @@ def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
                 if u.key not in todo_keys:
                     done += 1
                     on_unit(done, len(units), u, None)
-        work = functools.partial(run_unit, traffic_store=str(st.root.resolve()),
+        work = functools.partial(run_unit, scenario=scenario, designs=sets, traffic_store=str(st.root.resolve()),
                                  fork=fork_sumo(runner, len(todo), end - begin))
         for unit, (frames, stats) in runner.run(todo, work, progress=progress):
             if stats.get("code") != code_digest():  # the key promises this machine's code
@@ -290,8 +267,8 @@ def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
     first = sets[choices[0]]
     assessed, notes = assess(tables["axles"], tables["hourly"], tables["daily"], begin_s=begin, end_s=end,
                              drive=drive, designs={d.name: d for s in sets.values() for d in s.values()},
-                             scenario=scenario,
-                             day_types={d.name: d for d in chosen} if set(tables["daily"]["day_type"]) else None)
+                             uncertainty=scenario.uncertainty, traffic_factors=scenario.traffic_factors,
+                             hourly_profile=scenario.hourly_profile, day_types={d.name: d for d in chosen} if set(tables["daily"]["day_type"]) else None)
     tables.update(assessed)
     provenance = {
         "scenario": scenario.name, "scenario_dir": str(scenario.dir), "seeds": list(seed_list),

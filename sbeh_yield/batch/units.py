@@ -56,9 +56,16 @@ def unit_inputs(unit: Unit, scenario, day_type) -> dict[str, str]:
     return {str(Path(p).resolve()): file_digest(p) for p in files}
 
 
+def scenario_settings(scenario) -> dict:
+    """The scenario's parsed settings a unit's result depends on beside its files (hashed apart)
+    and its own values: the name, the configured period and how bumps reshape the network."""
+    return {"name": scenario.name, "begin_s": scenario.begin_s, "end_s": scenario.end_s,
+            "bumps": asdict(scenario.settings)}
+
+
 def unit_key(unit: Unit, scenario, day_type) -> str:
     """Content hash of a unit: input file bytes, settings, the unit's values, versions, code."""
-    settings = {k: v for k, v in scenario.raw.items() if k not in ("day_types", "description", "sources")}
+    settings = scenario_settings(scenario)
     values = {k: v for k, v in asdict(unit).items() if k not in ("key", "scenario_dir")}
     if unit.design is not None:
         values["design"] = Path(unit.design).stem
@@ -99,4 +106,4 @@ def plan_units(scenario, day_types: Iterable, seeds: Iterable[int], designs: Ite
 
 
 
-__all__ = ["Unit", "unit_inputs", "unit_key", "plan_units", "prepared_digest", "STORE_VERSION"]
+__all__ = ["Unit", "unit_inputs", "unit_key", "scenario_settings", "plan_units", "prepared_digest", "STORE_VERSION"]

@@ -32,8 +32,9 @@ def is_whole_days(begin_s: float, end_s: float) -> bool:
 
 
 def assess(axles: pd.DataFrame, hourly: pd.DataFrame, daily: pd.DataFrame, *, begin_s: float, end_s: float,
-           drive: str, designs: dict | None = None, scenario=None, day_types: dict | None = None, devices=None,
-           battery=None) -> tuple[dict[str, pd.DataFrame], list[str]]:
+           drive: str, designs: dict | None = None, uncertainty: ex.Uncertainty | None = None,
+           traffic_factors: se.TrafficFactors | None = None, hourly_profile: pr.HourlyProfile | None = None,
+           day_types: dict | None = None, devices=None, battery=None) -> tuple[dict[str, pd.DataFrame], list[str]]:
     """All assessment tables of a batch (see :data:`TABLES`) and notes on what they assume.
 
     Parameters
@@ -42,8 +43,8 @@ def assess(axles: pd.DataFrame, hourly: pd.DataFrame, daily: pd.DataFrame, *, be
     begin_s, end_s : the simulated window on the simulation clock [s].
     drive : the drive the axles were harvested with.
     designs : ``{design name: Design}`` of the designs in the tables (None: loaded by name).
-    scenario : the scenario (its ``[uncertainty]``, ``[traffic_factors]``, ``[hourly_profile]``
-        tables), or None for the defaults (counts mode).
+    uncertainty, traffic_factors, hourly_profile : the scenario's (``Scenario.uncertainty``...),
+        or None for the bundled defaults (counts mode).
     day_types : ``{name: DayType}`` of the scenario (None: one day type of 365 days).
     devices, battery : sizing inputs for the loss waterfall (None: ``data/devices.toml``).
     """
@@ -53,8 +54,9 @@ def assess(axles: pd.DataFrame, hourly: pd.DataFrame, daily: pd.DataFrame, *, be
     if not len(axles) or not (daily["vehicles"].sum() if "vehicles" in daily.columns else 0) > 0:
         notes.append("No vehicle crossed a bump in the simulated period: there is no yield to assess.")
         return {name: pd.DataFrame() for name in TABLES}, notes
-    uncertainty = ex.uncertainty_for_scenario(scenario) if scenario is not None else ex.load_uncertainty()
-    factors = se.factors_for_scenario(scenario) if scenario is not None else se.load_traffic_factors()
+    uncertainty = ex.load_uncertainty() if uncertainty is None else uncertainty
+    factors = se.load_traffic_factors() if traffic_factors is None else traffic_factors
+    profile = next(iter(pr.load_hourly_profiles().values())) if hourly_profile is None else hourly_profile
     if devices is None or battery is None:
         dev0, bat0 = load_devices()
         devices = dev0 if devices is None else devices
@@ -64,7 +66,7 @@ def assess(axles: pd.DataFrame, hourly: pd.DataFrame, daily: pd.DataFrame, *, be
     names = sorted(daily["design"].unique()) if labelled and len(daily) else [None]
     for design in names:
         pick = (lambda df: df[df["design"] == design]) if design is not None else (lambda df: df)
-        tables = _one_design(pick(axles), pick(hourly), pick(daily), begin_s, end_s, drive, designs, scenario,
+        tables = _one_design(pick(axles), pick(hourly), pick(daily), begin_s, end_s, drive, designs, profile,
                              day_types, uncertainty, factors, devices, battery, notes)
         for name, df in tables.items():
             if design is not None and "design" not in df.columns and len(df):
@@ -74,10 +76,8 @@ def assess(axles: pd.DataFrame, hourly: pd.DataFrame, daily: pd.DataFrame, *, be
     return out, list(dict.fromkeys(notes))
 
 
-def _one_design(axles, hourly, daily, begin_s, end_s, drive, designs, scenario, day_types, uncertainty, factors,
+def _one_design(axles, hourly, daily, begin_s, end_s, drive, designs, profile, day_types, uncertainty, factors,
                 devices, battery, notes) -> dict[str, pd.DataFrame]:
-    profile = pr.profile_for_scenario(scenario) if scenario is not None \
-        else next(iter(pr.load_hourly_profiles().values()))
     out: dict[str, pd.DataFrame] = {}
     if is_whole_days(begin_s, end_s):
         day_table, hour_table = daily, hourly

@@ -24,7 +24,7 @@ interannual          AADT of one year vs the long term     1 (annual horizon onl
 ==================== ===================================== ==========================================
 
 Defaults and their sources are in ``data/uncertainty.toml``; a scenario overrides them with an
-``[uncertainty]`` table (:func:`uncertainty_for_scenario`).
+``[uncertainty]`` table (:func:`parse_uncertainty`, when the scenario loads: ``Scenario.uncertainty``).
 
 Mix elasticity: with heavy vehicles (``h``) scaled by ``1 + d`` and light ones (``l``) taking up
 the difference so that the count stays, ``dE/E = d (E_h - E_l N_h / N_l) / E``.
@@ -190,15 +190,6 @@ def load_uncertainty(path: str | Path | None = None) -> Uncertainty:
     if samples != int(samples) or seed != int(seed):
         raise InputError("must be an integer", file=path, field="monte_carlo")
     return dataclasses.replace(u, samples=int(samples), seed=int(seed))
-
-
-def uncertainty_for_scenario(scenario, base: Uncertainty | None = None) -> Uncertainty:
-    """The scenario's ``[uncertainty]`` table (if any) over ``base`` (default: :func:`load_uncertainty`)."""
-    base = load_uncertainty() if base is None else base
-    table = scenario.raw.get("uncertainty")
-    if table is None:
-        return base
-    return parse_uncertainty(table, file=scenario.toml_path, base=base)
 
 
 # --- sensitivity by re-harvesting ------------------------------------------------------------

@@ -78,14 +78,14 @@ def load_hourly_profiles(path: str | Path | None = None) -> dict[str, HourlyProf
     return out
 
 
-def profile_for_scenario(scenario, profiles: Mapping[str, HourlyProfile] | None = None) -> HourlyProfile:
-    """The scenario's ``[hourly_profile]``: a named bundled profile or its own ``shares_pct``.
+def parse_hourly_profile(table, *, file: str | Path, scenario_name: str,
+                         profiles: Mapping[str, HourlyProfile] | None = None) -> HourlyProfile:
+    """A scenario's ``[hourly_profile]`` table (``file``): a named bundled profile or its own
+    ``shares_pct`` (named ``name``, else ``<scenario_name>-own``).
 
-    Without the table: the first bundled profile (``urban-weekday``).
+    Without the table (None): the first bundled profile (``urban-weekday``).
     """
     profiles = load_hourly_profiles() if profiles is None else profiles
-    table = scenario.raw.get("hourly_profile")
-    file = scenario.toml_path
     if table is None:
         return next(iter(profiles.values()))
     if not isinstance(table, dict):
@@ -93,7 +93,7 @@ def profile_for_scenario(scenario, profiles: Mapping[str, HourlyProfile] | None 
     check_keys(table, ["name", "shares_pct", "source"], file=file, where="hourly_profile")
     name = table.get("name")
     if "shares_pct" in table:
-        label = str(name or f"{scenario.name}-own")
+        label = str(name or f"{scenario_name}-own")
         return HourlyProfile(label, _shares(table["shares_pct"], file, "hourly_profile.shares_pct"),
                              str(table.get("source", f"{file} [hourly_profile]")))
     if name not in profiles:

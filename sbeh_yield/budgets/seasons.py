@@ -1,7 +1,7 @@
 """Seasons and lifetime: month-by-hour energy and the yearly energy over the device's life.
 
 Traffic factors (``data/traffic_factors.toml``, overridable by a scenario's
-``[traffic_factors]`` table, :func:`factors_for_scenario`):
+``[traffic_factors]`` table, parsed when the scenario loads: ``Scenario.traffic_factors``):
 
 - ``month_factors``: MADT / AADT of January..December (12 values, plain mean 1 within
   :data:`FACTOR_MEAN_TOLERANCE`), the inverse of the FHWA TMG's seasonal expansion factor;
@@ -142,15 +142,6 @@ def load_traffic_factors(path: str | Path | None = None) -> TrafficFactors:
         if not str(sources.get(key, "")).strip():
             raise InputError("value has no source (add it to [sources])", file=path, field=f"sources.{key}")
     return f
-
-
-def factors_for_scenario(scenario, base: TrafficFactors | None = None) -> TrafficFactors:
-    """The scenario's ``[traffic_factors]`` table (if any) over ``base`` (default: the data file)."""
-    base = load_traffic_factors() if base is None else base
-    table = scenario.raw.get("traffic_factors")
-    if table is None:
-        return base
-    return parse_traffic_factors(table, file=scenario.toml_path, base=base, where="traffic_factors")
 
 
 def average_day_hours(hourly: pd.DataFrame, *, energy: str = "energy_delivered_wh",

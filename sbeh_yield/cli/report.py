@@ -34,9 +34,21 @@ def run(args) -> int:
         raise InputError(f"must be in (0, 366], got {args.days_per_year:g}", field="--days-per-year")
     tables, provenance = folder_tables(args.out_dir)
     tables, provenance, notes = report_inputs(
-        tables, provenance, scenario_dir=args.scenario, latitude_deg=args.latitude, longitude_deg=args.longitude,
+        tables, provenance, scenario=_scenario(args.scenario, provenance), latitude_deg=args.latitude,
+        longitude_deg=args.longitude,
         costs_path=args.costs, irradiation_path=args.irradiation, days_per_year=args.days_per_year)
     path = render_report(tables, Path(args.output) if args.output else Path(args.out_dir) / "report.html",
                          provenance=provenance, notes=notes)
     print(f"report: {path}")
     return 0
+
+
+def _scenario(named: str | None, provenance: dict):
+    """The scenario for the map: the folder the user names (it must load), else the run's if it
+    is found from here, else None."""
+    from sbeh_yield.inputs.scenario import load_scenario
+
+    folder = named or provenance.get("scenario_dir")
+    if folder and (named is not None or Path(folder).is_dir()):
+        return load_scenario(folder)
+    return None

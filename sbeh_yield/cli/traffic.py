@@ -71,10 +71,10 @@ def run(args) -> int:
 def _inputs_hash(scenario, seed: int, begin_s: float, end_s: float) -> str:
     """SHA-256 over every file the traffic run reads (SUMO inputs, bumps, vehicle data) and its settings."""
     from sbeh_yield.hashing import digest
-    from sbeh_yield.inputs.daytypes import input_files, load_day_types
+    from sbeh_yield.inputs.daytypes import input_files
     from sbeh_yield.paths import data_dir
 
-    day_type = next(iter(load_day_types(scenario).values()))
+    day_type = next(iter(scenario.day_types.values()))
     files = [*input_files(scenario, day_type), *sorted((data_dir() / "vehicles").glob("*.toml")),
              data_dir() / "vehicle_classes.toml"]
     return digest(files, {"seed": seed, "begin_s": begin_s, "end_s": end_s})

@@ -26,12 +26,12 @@ not an extrapolation.
 from __future__ import annotations
 
 import dataclasses
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Sequence
+from typing import Any, Sequence
 
 from sbeh_yield.errors import InputError
-from sbeh_yield.inputs.tomlio import check_keys, number
+from sbeh_yield.inputs.tomlio import check_keys, number, resolve_path
 
 #: Name of the only day type of a scenario that names none.
 DEFAULT_NAME = "day"
@@ -42,12 +42,14 @@ _KEYS = {"days_per_year", "scale", "routes", "description"}
 
 @dataclass(frozen=True)
 class DayType:
-    """One demand variant: ``route_files`` (None: the scenario's own), SUMO ``scale`` [1], days a year [d]."""
+    """One demand variant: ``route_files`` (None: the scenario's own), SUMO ``scale`` [1], days a year [d];
+    with its own route files, ``vtypes``: their vehicle types (read and checked when the scenario loads)."""
 
     name: str
     days_per_year: float
     scale: float = 1.0
     route_files: tuple[Path, ...] | None = None
+    vtypes: Any = field(default=None, compare=False, repr=False)
 
     def spec(self) -> dict:
         """What changes the traffic (for content hashes): the demand, not the day count."""
@@ -55,15 +57,14 @@ class DayType:
                 "routes": None if self.route_files is None else [p.name for p in self.route_files]}
 
 
-def load_day_types(scenario) -> dict[str, DayType]:
-    """The scenario's day types in file order (``{"day": 365 days}`` if it names none).
+def parse_day_types(table, *, file: Path, folder: Path) -> dict[str, DayType]:
+    """The day types of a ``[day_types]`` table in file order (``{"day": 365 days}`` if None);
+    route files are relative to ``folder`` (their vTypes are read by the scenario's loader).
 
-    Raises :class:`InputError` naming ``scenario.toml`` and the field for an unknown key, a
-    missing or negative ``days_per_year``, a ``scale`` <= 0, a missing route file, or days that
-    add up to more than 366.
+    Raises :class:`InputError` naming ``file`` and the field for an unknown key, a missing or
+    negative ``days_per_year``, a ``scale`` <= 0, a missing route file, or days that add up to
+    more than 366.
     """
-    file = scenario.toml_path
-    table = scenario.raw.get("day_types")
     if table is None:
         return {DEFAULT_NAME: DayType(DEFAULT_NAME, DAYS_PER_YEAR)}
     if not isinstance(table, dict) or not table:
@@ -79,7 +80,7 @@ def load_day_types(scenario) -> dict[str, DayType]:
         scale = number(spec, "scale", file=file, where=where, positive=True, default=1.0)
         routes = None
         if "routes" in spec:
-            routes = _route_files(scenario.dir, spec["routes"], file, f"{where}.routes")
+            routes = _route_files(folder, spec["routes"], file, f"{where}.routes")
         out[name] = DayType(str(name), days, scale, routes)
     total = sum(d.days_per_year for d in out.values())
     if total > MAX_DAYS_PER_YEAR:
@@ -95,8 +96,6 @@ def _route_files(base: Path, value, file: Path, field: str) -> tuple[Path, ...]:
         raise InputError(f"expected a non-empty list of file names, got {value!r}", file=file, field=field)
     paths = []
     for i, rel in enumerate(value):
-        from sbeh_yield.inputs.scenario import resolve_path
-
         p = resolve_path(base / rel, file, f"{field}[{i}]")
         if not p.is_file():
             raise InputError(f"file not found: {p}", file=file, field=f"{field}[{i}]")
@@ -129,18 +128,18 @@ def input_files(scenario, day_type: DayType) -> list[Path]:
 def scenario_for(scenario, day_type: DayType, workdir: Path | None = None):
     """The scenario as SUMO must run it on a day of ``day_type``.
 
-    Other route files replace the scenario's (their vTypes are read again). A ``scale`` other
-    than 1 multiplies the configuration's own (SUMO's ``--scale``, default 1) in the options
-    SUMO gets from the configuration (:mod:`sbeh_yield.inputs.sumocfg`); net, routes,
-    additionals, period and seed are set on the command line by the traffic layer.
-    ``workdir`` is no longer needed (kept for callers).
+    Other route files replace the scenario's, with the vTypes the scenario's loader read from
+    them (:attr:`DayType.vtypes`). A ``scale`` other than 1 multiplies the configuration's own
+    (SUMO's ``--scale``, default 1) in the options SUMO gets from the configuration
+    (:mod:`sbeh_yield.inputs.sumocfg`); net, routes, additionals, period and seed are set on the
+    command line by the traffic layer. ``workdir`` is no longer needed (kept for callers).
     """
-    from sbeh_yield.inputs.scenario import read_vtypes
-
     sc = scenario
     if day_type.route_files is not None:
-        sc = dataclasses.replace(sc, route_files=day_type.route_files,
-                                 vtypes=read_vtypes([*day_type.route_files, *sc.additional_files]))
+        if day_type.vtypes is None:
+            raise ValueError(f"day type {day_type.name!r} has its own route files but no vtypes "
+                             "(the scenario's loader reads them)")
+        sc = dataclasses.replace(sc, route_files=day_type.route_files, vtypes=day_type.vtypes)
     if day_type.scale != 1.0:
         sc = dataclasses.replace(sc, sumo_options=scaled_options(sc.sumo_options, day_type.scale))
     return sc
@@ -162,4 +161,4 @@ def write_scaled_config(config: Path | None, scale: float, path: Path) -> Path:
     return write_config(scaled_options(options, scale), path)
 
 
-__all__ = ["DayType", "load_day_types", "select", "scenario_for", "input_files", "write_scaled_config", "DEFAULT_NAME"]
+__all__ = ["DayType", "parse_day_types", "select", "scenario_for", "input_files", "write_scaled_config", "DEFAULT_NAME"]

@@ -19,10 +19,18 @@ A scenario folder holds ``scenario.toml``::
 
 Paths are relative to the scenario folder. ``begin_s``/``end_s`` may also sit at the top level.
 ``pos_m`` is the bump's leading edge along the lane [m] from the lane start, in driving direction.
+
+Everything is read and checked here, before any work: the tables above, the day types
+(:mod:`sbeh_yield.inputs.daytypes`), the assessment's ``[uncertainty]``, ``[traffic_factors]``
+and ``[hourly_profile]`` (parsed by :mod:`sbeh_yield.budgets.exceedance`, ``.seasons`` and
+``.profiles``), the bumps' designs and the ``sbeh.*`` params of every vType in the route and
+additional files (:func:`sbeh_yield.inputs.vehicles.check_vtypes`). A :class:`Scenario` holds
+them parsed; nothing downstream reads the TOML again.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import gzip
 import math
 import warnings
@@ -35,11 +43,15 @@ from typing import Any
 import pandas as pd
 
 from sbeh_yield import bounds
+from sbeh_yield.budgets import exceedance, profiles, seasons
 from sbeh_yield.errors import InputError
-from sbeh_yield.inputs.validate import check_seed
+from sbeh_yield.inputs import daytypes
+from sbeh_yield.inputs.design import Design, load_design
+from sbeh_yield.inputs.validate import check_seed, check_seed_count
 from sbeh_yield.inputs.csvtable import LINE, read_csv_table
 from sbeh_yield.inputs.sumocfg import SumoConfig, read_sumocfg
-from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
+from sbeh_yield.inputs.tomlio import check_keys, load_toml, number, resolve_path
+from sbeh_yield.inputs.vehicles import check_vtypes
 
 #: Footprint of the paper's trapezoid bump along the road, 2 l_1 + l_2 = 13.66 in [m]
 #: (Todaria et al. 2015, Fig. 2); two bumps on one lane closer than this overlap.
@@ -56,8 +68,8 @@ SPEED_LIMIT_SLACK_MPS = 0.01
 BUMP_COLUMNS = ("bump_id", "lanes", "design", "crossing_speed_kmh")
 
 _TOP_KEYS = {"sumo", "bumps", "run", "begin_s", "end_s", "name", "description", "sources",
-             "day_types",  # [day_types.*]: parsed and checked by sbeh_yield.inputs.daytypes
-             # assessment tables, parsed and checked by sbeh_yield.budgets.exceedance, .seasons, .profiles
+             "day_types",  # [day_types.*]: parsed by sbeh_yield.inputs.daytypes
+             # assessment tables, parsed by sbeh_yield.budgets.exceedance, .seasons, .profiles
              "uncertainty", "traffic_factors", "hourly_profile"}
 _SUMO_KEYS = {"config", "net", "routes", "additional", "begin_s", "end_s"}
 _BUMP_KEYS = {"file", "slow_before_m", "slow_after_m", "approach_m", "approach_speed_kmh",
@@ -79,11 +91,14 @@ class BumpSettings:
 
 @dataclass(frozen=True)
 class Scenario:
-    """A validated scenario.
+    """A validated scenario, every table of its ``scenario.toml`` parsed.
 
     ``bumps`` has one row per bump: ``bump_id, edge, pos_m, lanes`` (the scenario file's text),
     ``design, crossing_speed_kmh, crossing_speed_mps, lane_indexes`` (tuple of ints, resolved),
-    ``edge_length_m, edge_speed_mps``.
+    ``edge_length_m, edge_speed_mps``; ``designs`` the designs they name, by that name.
+    ``day_types`` (:class:`~sbeh_yield.inputs.daytypes.DayType` by name, in file order),
+    ``uncertainty``, ``traffic_factors`` and ``hourly_profile`` are the scenario's tables over
+    the bundled defaults (``data/``).
     """
 
     dir: Path
@@ -101,23 +116,28 @@ class Scenario:
     bump_file: Path
     settings: BumpSettings
     vtypes: pd.DataFrame = field(repr=False)
-    raw: dict[str, Any] = field(repr=False)
+    name: str = ""
+    description: str = ""
+    #: The ``[sources]`` table: where the scenario's numbers come from (key -> text).
+    sources: dict[str, Any] = field(default_factory=dict, repr=False)
+    day_types: dict[str, daytypes.DayType] = field(default_factory=dict, repr=False)
+    designs: dict[str, Design] = field(default_factory=dict, repr=False)
+    uncertainty: exceedance.Uncertainty | None = field(default=None, repr=False)
+    traffic_factors: seasons.TrafficFactors | None = field(default=None, repr=False)
+    hourly_profile: profiles.HourlyProfile | None = field(default=None, repr=False)
     #: Options SUMO gets from the scenario's configuration (:mod:`sbeh_yield.inputs.sumocfg`).
     sumo_options: dict[str, str] = field(default_factory=dict, repr=False)
     #: Options of the configuration that the run ignores, with the reason (named in a warning).
     sumo_ignored: dict[str, str] = field(default_factory=dict, repr=False)
-
-    @property
-    def name(self) -> str:
-        return str(self.raw.get("name", self.dir.name))
 
 
 def load_scenario(path: str | Path) -> Scenario:
     """Read and validate a scenario folder (or its ``scenario.toml``).
 
     Raises :class:`InputError` naming the file and item for anything wrong: missing files,
-    unknown keys, unknown edges or lanes, positions past a lane's end, bumps on internal edges,
-    overlapping bumps, vTypes with a negative mass.
+    unknown keys, a bad value in any table, unknown edges or lanes, positions past a lane's end,
+    bumps on internal edges, overlapping bumps, a bad design, vTypes with a bad mass or
+    ``sbeh.*`` param.
     """
     path = Path(path)
     toml_path = path / "scenario.toml" if path.is_dir() else path
@@ -126,6 +146,9 @@ def load_scenario(path: str | Path) -> Scenario:
     raw = load_toml(toml_path)
     base = toml_path.parent
     check_keys(raw, _TOP_KEYS, file=toml_path)
+    name, description, sources = _texts(raw, toml_path, base.name)
+    assessment = _assessment_tables(raw, toml_path, name)
+    types = daytypes.parse_day_types(raw.get("day_types"), file=toml_path, folder=base)
     sumo = _table(raw, "sumo", toml_path)
     check_keys(sumo, _SUMO_KEYS, file=toml_path, where="sumo")
 
@@ -151,19 +174,7 @@ def load_scenario(path: str | Path) -> Scenario:
     step = cfg.step_length_s if cfg is not None else 1.0
     ballistic = cfg.ballistic if cfg is not None else False
 
-    run = _table(raw, "run", toml_path, required=False)
-    check_keys(run, _RUN_KEYS, file=toml_path, where="run")
-    # the configuration's own seed unless [run] seeds lists others
-    seeds = run.get("seeds", [cfg.seed if cfg is not None and cfg.seed is not None else 1])
-    if (not isinstance(seeds, list) or not seeds
-            or not all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds)):
-        raise InputError(f"expected a non-empty list of integers >= 0, got {seeds!r}",
-                         file=toml_path, field="run.seeds")
-    for i, s in enumerate(seeds):
-        try:
-            check_seed(s, f"run.seeds[{i}]")
-        except InputError as err:
-            raise InputError(err.detail, file=toml_path, field=err.field) from None
+    seeds = _seeds(_table(raw, "run", toml_path, required=False), cfg, toml_path)
 
     btab = _table(raw, "bumps", toml_path)
     check_keys(btab, _BUMP_KEYS, file=toml_path, where="bumps")
@@ -185,15 +196,70 @@ def load_scenario(path: str | Path) -> Scenario:
         raise InputError(f"not a readable SUMO network ({type(err).__name__}: {err})",
                          file=net) from None
     bumps = read_bumps(bump_file, netobj, settings, base=base)
+    designs = {d: load_design(d) for d in sorted(set(bumps["design"]))}
     vtypes = read_vtypes(list(routes) + list(adds))
+    check_vtypes(vtypes)
+    types = {n: _with_vtypes(d, adds) for n, d in types.items()}
     return Scenario(dir=base, toml_path=toml_path,
                     sumo_config=cfg.path if cfg is not None else None, net_file=net,
                     route_files=tuple(routes), additional_files=tuple(adds), begin_s=begin_s,
                     end_s=end_s, step_length_s=step, ballistic=ballistic,
-                    seeds=tuple(int(s) for s in seeds), bumps=bumps, bump_file=bump_file,
-                    settings=settings, vtypes=vtypes, raw=raw,
+                    seeds=seeds, bumps=bumps, bump_file=bump_file,
+                    settings=settings, vtypes=vtypes, name=name, description=description,
+                    sources=sources, day_types=types, designs=designs, **assessment,
                     sumo_options=dict(cfg.options) if cfg is not None else {},
                     sumo_ignored=dict(cfg.ignored) if cfg is not None else {})
+
+
+def _texts(raw: dict, file: Path, folder_name: str) -> tuple[str, str, dict]:
+    """``name`` (default: the folder's), ``description`` and the ``[sources]`` table."""
+    name, description = raw.get("name", folder_name), raw.get("description", "")
+    for key, value in (("name", name), ("description", description)):
+        if not isinstance(value, str):
+            raise InputError(f"expected a text, got {value!r}", file=file, field=key)
+    sources = _table(raw, "sources", file, required=False)
+    return name, description, dict(sources)
+
+
+def _assessment_tables(raw: dict, file: Path, name: str) -> dict:
+    """The scenario's ``[uncertainty]``, ``[traffic_factors]`` and ``[hourly_profile]`` over the
+    bundled defaults, parsed by the assessment's own functions."""
+    uncertainty = exceedance.load_uncertainty()
+    if "uncertainty" in raw:
+        uncertainty = exceedance.parse_uncertainty(raw["uncertainty"], file=file, base=uncertainty)
+    factors = seasons.load_traffic_factors()
+    if "traffic_factors" in raw:
+        factors = seasons.parse_traffic_factors(raw["traffic_factors"], file=file, base=factors,
+                                                where="traffic_factors")
+    profile = profiles.parse_hourly_profile(raw.get("hourly_profile"), file=file, scenario_name=name)
+    return {"uncertainty": uncertainty, "traffic_factors": factors, "hourly_profile": profile}
+
+
+def _seeds(run: dict, cfg: SumoConfig | None, file: Path) -> tuple[int, ...]:
+    """``[run] seeds`` (default: the configuration's own seed, else 1), each a SUMO seed, at most
+    as many as :func:`sbeh_yield.inputs.validate.check_seed_count` allows."""
+    check_keys(run, _RUN_KEYS, file=file, where="run")
+    seeds = run.get("seeds", [cfg.seed if cfg is not None and cfg.seed is not None else 1])
+    if (not isinstance(seeds, list) or not seeds
+            or not all(isinstance(s, int) and not isinstance(s, bool) and s >= 0 for s in seeds)):
+        raise InputError(f"expected a non-empty list of integers >= 0, got {seeds!r}",
+                         file=file, field="run.seeds")
+    try:
+        check_seed_count(len(seeds), "run.seeds")
+        for i, s in enumerate(seeds):
+            check_seed(s, f"run.seeds[{i}]")
+    except InputError as err:
+        raise InputError(err.detail, file=file, field=err.field) from None
+    return tuple(int(s) for s in seeds)
+
+
+def _with_vtypes(day_type: daytypes.DayType, additional_files) -> daytypes.DayType:
+    """A day type with its own route files, with their vTypes (checked) beside it."""
+    if day_type.route_files is None:
+        return day_type
+    vtypes = read_vtypes([*day_type.route_files, *additional_files])
+    check_vtypes(vtypes)
+    return dataclasses.replace(day_type, vtypes=vtypes)
 
 
 # --- scenario.toml pieces ------------------------------------------------------------------
@@ -216,15 +282,6 @@ def _existing(base: Path, rel: Any, file: Path, fieldname: str) -> Path:
     if not p.is_file():
         raise InputError(f"file not found: {p}", file=file, field=fieldname)
     return p
-
-
-def resolve_path(p: Path, file, field: str | None) -> Path:
-    """``p.resolve()``, with a symlink loop (or an unreadable link) as an :class:`InputError`."""
-    try:
-        return Path(p).resolve()
-    except (RuntimeError, OSError) as err:  # Python < 3.13 raises RuntimeError on a loop
-        raise InputError(f"cannot resolve {p} ({'symlink loop' if 'loop' in str(err).lower() else err})",
-                         file=file, field=field) from None
 
 
 def _file_list(base: Path, value: Any, file: Path, fieldname: str) -> tuple[Path, ...]:
@@ -585,5 +642,5 @@ def lane_rows(bumps: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-__all__ = ["Scenario", "BumpSettings", "load_scenario", "read_bumps", "read_vtypes",
+__all__ = ["Scenario", "BumpSettings", "load_scenario", "read_bumps", "read_vtypes", "resolve_path",
            "read_sumocfg", "lane_rows", "BUMP_FOOTPRINT_M"]

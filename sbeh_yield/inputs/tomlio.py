@@ -58,3 +58,13 @@ def number(table: dict, key: str, *, file: Path | str, where: str = "", minimum:
     if minimum is not None and value < minimum:
         raise InputError(f"must be >= {minimum:g}, got {raw!r}", file=file, field=field)
     return value
+
+
+def resolve_path(p: Path, file, field: str | None) -> Path:
+    """``p.resolve()`` of a file named in ``file``'s ``field``, with a symlink loop (or an
+    unreadable link) as an :class:`InputError`."""
+    try:
+        return Path(p).resolve()
+    except (RuntimeError, OSError) as err:  # Python < 3.13 raises RuntimeError on a loop
+        raise InputError(f"cannot resolve {p} ({'symlink loop' if 'loop' in str(err).lower() else err})",
+                         file=file, field=field) from None

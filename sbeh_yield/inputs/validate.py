@@ -24,10 +24,17 @@ def check_seed(seed, field: str = "seed") -> int:
 
 
 def check_seed_count(n, field: str = "seeds") -> int:
-    """A number of seeds: an integer >= 1."""
+    """A number of seeds: an integer >= 1, at most ``run.seeds`` of :mod:`sbeh_yield.bounds`."""
     if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
         raise InputError(f"must be an integer >= 1, got {n!r}", field=field)
-    return int(n)
+    return _count("run.seeds", n, field)
+
+
+def _count(key: str, n: int, field: str) -> int:
+    """``n`` if within the bound ``key`` (the memory and time it implies: :mod:`sbeh_yield.bounds`)."""
+    from sbeh_yield import bounds
+
+    return int(bounds.check(key, int(n), field=field))
 
 
 def check_period(begin_s, end_s) -> tuple[float, float]:
@@ -47,12 +54,18 @@ def check_period(begin_s, end_s) -> tuple[float, float]:
 
 
 def check_workers(n, field: str = "workers") -> int | None:
-    """A pool size: None (one per core) or an integer >= 1."""
+    """A pool size: None (one per core) or an integer >= 1, at most ``run.workers`` of
+    :mod:`sbeh_yield.bounds`."""
     if n is None:
         return None
     if isinstance(n, bool) or not isinstance(n, numbers.Integral) or n < 1:
         raise InputError(f"must be >= 1, got {n!r}", field=field)
-    return int(n)
+    return _count("run.workers", n, field)
 
 
-__all__ = ["check_seed", "check_seed_count", "check_period", "check_workers", "MAX_SEED"]
+def check_candidate_count(n, field: str = "candidates") -> int:
+    """A number of siting candidates, at most ``site.candidates`` of :mod:`sbeh_yield.bounds`."""
+    return _count("site.candidates", n, field)
+
+
+__all__ = ["check_seed", "check_seed_count", "check_period", "check_workers", "check_candidate_count", "MAX_SEED"]

@@ -364,6 +364,32 @@ def classify(vclass: str, length_m: float, params: Mapping[str, str] | None = No
     return key
 
 
+#: SUMO's vClass of a vType that sets none.
+SUMO_DEFAULT_VCLASS = "passenger"
+
+
+def check_vtypes(vtypes: pd.DataFrame, classes: Mapping[str, VehicleClass] | None = None) -> None:
+    """The checks a run makes per vehicle type, before SUMO starts: every vType of ``vtypes``
+    (:func:`sbeh_yield.inputs.scenario.read_vtypes`) that carries harvester traffic is classified
+    and its ``sbeh.*`` params and mass are checked, errors naming its file. Types of a vClass no
+    class maps (bicycles...) without ``sbeh.class`` are skipped, as the traffic layer drops their
+    vehicles; where a vType sets no length, SUMO's default is unknown here and what depends on it
+    (axle offsets behind the rear) is checked when the run classifies the type.
+    """
+    classes = _default_classes() if classes is None else classes
+    mapped = vclass_map(classes)
+    for row in vtypes.itertuples():
+        vclass = row.vclass or SUMO_DEFAULT_VCLASS
+        params = dict(row.params)
+        if vclass not in mapped and "sbeh.class" not in params:
+            continue
+        length = None if math.isnan(row.length_m) else float(row.length_m)
+        mass = None if math.isnan(row.mass_kg) else float(row.mass_kg)
+        key = classify(vclass, math.nan if length is None else length, params, classes=classes,
+                       vtype_id=row.vtype_id, source=row.file)
+        _spec(classes, key, mass, params, length, row.vtype_id, row.file)
+
+
 # ----------------------------------------------------------------------------- axles per vType
 
 @dataclass(frozen=True)

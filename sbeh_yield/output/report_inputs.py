@@ -93,7 +93,7 @@ def page_tables(tables: Mapping[str, pd.DataFrame]) -> dict[str, pd.DataFrame]:
     return out
 
 
-def report_inputs(tables: Mapping[str, pd.DataFrame], provenance: Mapping, *, scenario_dir: str | Path | None = None,
+def report_inputs(tables: Mapping[str, pd.DataFrame], provenance: Mapping, *, scenario=None,
                   latitude_deg: float | None = None, longitude_deg: float | None = None,
                   costs_path: str | Path | None = None, irradiation_path: str | Path | None = None,
                   days_per_year: float | Mapping[str, float] | None = None) -> tuple[dict, dict, list[str]]:
@@ -104,7 +104,10 @@ def report_inputs(tables: Mapping[str, pd.DataFrame], provenance: Mapping, *, sc
     tables : mapping
         At least ``daily``; ``sizing`` for the per-device costs.
     provenance : mapping
-        The run's; ``scenario_dir`` there is used when ``scenario_dir`` is not given.
+        The run's; its ``scenario_dir`` names the scenario in a note when ``scenario`` is None.
+    scenario : Scenario, optional
+        The run's, loaded (:func:`sbeh_yield.inputs.scenario.load_scenario`): its network and
+        bumps draw the map. None: no map.
     latitude_deg, longitude_deg : float, optional
         The site, where the network has no projection (a projection wins over them only if they
         are not given).
@@ -129,17 +132,14 @@ def report_inputs(tables: Mapping[str, pd.DataFrame], provenance: Mapping, *, sc
     out = dict(tables)
     notes: list[str] = []
     prov = dict(provenance)
-    folder = scenario_dir or prov.get("scenario_dir")
+    folder = prov.get("scenario_dir")
     site = None
-    if folder and (scenario_dir is not None or Path(folder).is_dir()):  # a folder the user names must exist
-        from sbeh_yield.inputs.scenario import load_scenario
-
-        sc = load_scenario(folder)
-        out["bump_locations"], out["roads"] = network_geometry(sc.net_file, sc.bumps)
+    if scenario is not None:
+        out["bump_locations"], out["roads"] = network_geometry(scenario.net_file, scenario.bumps)
         site = site_lonlat(out["bump_locations"])
     elif folder:
-        notes.append(f"The run's scenario folder {folder} is not found from here (give --scenario): the map was "
-                     "not drawn.")
+        notes.append(f"The run's scenario folder {folder} is not found from here or was not given (give "
+                     "--scenario): the map was not drawn.")
     else:
         notes.append("The scenario folder is not known: the map was not drawn.")
     if latitude_deg is not None:

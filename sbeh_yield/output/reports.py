@@ -157,9 +157,8 @@ def _page(result, folder: Path) -> Path:
     from sbeh_yield.output.html import render_report
     from sbeh_yield.output.report_inputs import report_inputs, result_tables
 
-    scenario = getattr(result, "scenario", None)
     tables, provenance, notes = report_inputs(result_tables(result), result.provenance,
-                                              scenario_dir=None if scenario is None else scenario.dir)
+                                              scenario=getattr(result, "scenario", None))
     return render_report(tables, folder / "report.html", provenance=provenance, notes=notes)
 
 

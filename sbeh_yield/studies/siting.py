@@ -49,6 +49,7 @@ from sbeh_yield import __version__
 from sbeh_yield.studies import costs
 from sbeh_yield.traffic import netprep
 from sbeh_yield.errors import InputError
+from sbeh_yield.inputs.validate import check_candidate_count
 
 #: Crossing speed / set crossing speed measured on real bumps in SUMO 1.28: at a 10 km/h split
 #: (2.78 m/s) vehicles crossed at mean 2.25 m/s, p5 1.45, p95 2.93 (docs: DESIGN.md section 2).
@@ -112,15 +113,18 @@ def generate_candidates(net, *, spacing_m: float = 25.0, junction_margin_m: floa
         raise InputError(f"must be > 0, got {spacing_m}", field="spacing_m")
     if not junction_margin_m >= 0:
         raise InputError(f"must be >= 0, got {junction_margin_m}", field="junction_margin_m")
-    rows = []
+    sites = []  # (edge, its drivable lanes, usable length [m], candidates on it)
     for edge in sorted(net.getEdges(), key=lambda e: e.getID()):
         if edge.getFunction() not in ("", "normal") or edge.getID().startswith(":"):
             continue
         lanes = _drivable_lanes(edge)
         usable = edge.getLength() - 2 * junction_margin_m
-        if not lanes or usable < 0:
-            continue
-        n = int(math.floor(usable / spacing_m + 1e-9)) + 1
+        if lanes and usable >= 0:
+            sites.append((edge, lanes, usable, int(math.floor(usable / spacing_m + 1e-9)) + 1))
+    check_candidate_count(sum(n for *_, n in sites) or 1,  # before a row is made
+                          f"candidates every {spacing_m:g} m (spacing_m)")
+    rows = []
+    for edge, lanes, usable, n in sites:
         first = junction_margin_m + 0.5 * (usable - (n - 1) * spacing_m)
         for k in range(n):
             pos = round(first + k * spacing_m, 2)
@@ -141,6 +145,7 @@ def read_candidates(path: str | Path, net, settings, *, design: str = DEFAULT_DE
 
     fill = {"design": design, "crossing_speed_kmh": f"{crossing_speed_kmh:g}", "lanes": "all"}
     bumps = read_bumps(Path(path), net, settings, defaults=fill)
+    check_candidate_count(len(bumps), "candidates")
     rows = bumps[["bump_id", "edge", "pos_m", "lanes", "lane_indexes", "design",
                   "crossing_speed_kmh"]].to_dict("records")
     return _bump_rows(net, rows)
@@ -487,7 +492,7 @@ def write_site_reports(result: SiteResult, out: str | Path) -> dict[str, Path]:
         from sbeh_yield.output.html import render_report
         from sbeh_yield.output.report_inputs import report_inputs
 
-        page, page_prov, notes = report_inputs(chosen_budgets(result), prov, scenario_dir=result.scenario.dir)
+        page, page_prov, notes = report_inputs(chosen_budgets(result), prov, scenario=result.scenario)
         notes = [f"Siting study: the page shows the {len(result.ranking)} chosen sites re-run with real bumps; "
                  "site_ranking.parquet ranks every candidate.", *notes]
         return [write_bump_csv(result.ranking, folder / "chosen_bumps.csv"),
