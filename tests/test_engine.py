@@ -70,6 +70,63 @@ def test_batch_is_one_unit_per_seed_and_day_type(serial):
     assert (result.annual["days_per_year"] == 261).all()
 
 
+ASSESSMENT = ("window", "exceedance", "uncertainty", "sensitivity", "month_hour", "lifetime", "losses")
+
+
+def test_the_fanned_out_assessment_is_the_one_call_assessment(serial, pooled):
+    """The pool's workers re-harvest the sensitivity a bump at a time and make each unit's loss
+    waterfall; the tables are those of :func:`assess` in one call, to the bit, and the same in
+    this process."""
+    from sbeh_yield.budgets.assessment import assess
+
+    (a, _), (b, _) = serial, pooled
+    sc = b.scenario
+    one, _ = assess(b.axles, b.hourly, b.daily, begin_s=BATCH["begin_s"], end_s=BATCH["end_s"], drive="mmr",
+                    uncertainty=sc.uncertainty, traffic_factors=sc.traffic_factors, hourly_profile=sc.hourly_profile,
+                    day_types={n: sc.day_types[n] for n in b.day_types_run})
+    for name in ASSESSMENT:
+        assert len(getattr(b, name)), name
+        pd.testing.assert_frame_equal(getattr(b, name), one[name], obj=name, check_exact=True)
+        pd.testing.assert_frame_equal(getattr(a, name), one[name], obj=name, check_exact=True)
+
+
+def test_a_bump_at_a_time_is_the_sensitivity_of_all_bumps(pooled):
+    """Each bump's sample is drawn as among all bumps (seeded by its rank), whatever the sample size."""
+    from sbeh_yield.budgets import assessment as am
+    from sbeh_yield.budgets.exceedance import uncertainty_sensitivity
+
+    b, _ = pooled
+    u = b.scenario.uncertainty
+    tasks = am.sensitivity_tasks(b.axles, b.daily, drive="mmr", designs=None, uncertainty=u, max_vehicles_per_bump=5)
+    assert len(tasks) == b.axles["bump_id"].nunique() > 1
+    joined = am.join_sensitivities(tasks, [am.bump_sensitivity(t) for t in tasks])
+    for design, table in joined.items():
+        whole = uncertainty_sensitivity(b.axles[b.axles["design"] == design], u, max_vehicles_per_bump=5)
+        assert (whole["sample_vehicles"] == 5).any()  # the draws matter
+        pd.testing.assert_frame_equal(table, whole, check_exact=True)
+
+
+def test_unit_losses_join_in_the_one_call_order_whatever_the_seed_order(pooled):
+    """A batch planned with seeds (2, 1): its units' loss waterfalls give the one-call table, row
+    for row. (The values to 1e-12 only: pandas sums a group in another order when the table's keys
+    are not sorted, as the one-call table's are not with seeds (2, 1); each unit's are.)"""
+    from sbeh_yield.budgets.assessment import assess, batch_losses, unit_losses
+
+    b, _ = pooled
+    order = [(s, d) for d in ("weekday", "holiday") for s in (2, 1)]
+
+    def pick(df, seed, day_type):
+        return df[(df["seed"] == seed) & (df["day_type"] == day_type)]
+
+    axles, hourly, daily = (pd.concat([pick(t, s, d) for s, d in order], ignore_index=True)
+                            for t in (b.axles, b.hourly, b.daily))
+    units = pd.concat([unit_losses(pick(axles, s, d), pick(hourly, s, d)) for s, d in order], ignore_index=True)
+    sc = b.scenario
+    one, _ = assess(axles, hourly, daily, begin_s=BATCH["begin_s"], end_s=BATCH["end_s"], drive="mmr",
+                    uncertainty=sc.uncertainty, day_types={n: sc.day_types[n] for n in b.day_types_run})
+    pd.testing.assert_frame_equal(batch_losses(units), one["losses"], check_exact=False, rtol=1e-12, atol=1e-12)
+
+
 def test_process_pool_gives_the_same_tables(serial, pooled):
     (a, _), (b, store) = serial, pooled
     assert_same_tables(a, b)

@@ -13,6 +13,7 @@ after its simulation, and every other design of the same traffic, reuse them.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import json
 import os
@@ -29,6 +30,7 @@ from sbeh_yield import __version__
 from sbeh_yield.batch import accounting, engine as eng
 from sbeh_yield.batch.store import PARTS, UnitStore, pending
 from sbeh_yield.batch.units import Unit, plan_units, unit_inputs, unit_key
+from sbeh_yield.budgets import assessment as am
 from sbeh_yield.budgets import energy as budget
 from sbeh_yield.budgets.annual import annual_budget
 from sbeh_yield.chain import ModelChain, bump_designs, check_drive
@@ -117,8 +119,9 @@ def run_unit(unit, progress: Callable[[float, int], None] | None = None, *, scen
     Returns
     -------
     frames : dict
-        ``crossings, axles, hourly, daily, classes, sizing, soc``; each carries ``seed`` and
-        ``day_type``; the budget and sizing tables also ``design`` (the bump's design name).
+        ``crossings, axles, hourly, daily, classes, sizing, soc, losses``; each carries ``seed``
+        and ``day_type``; the budget and sizing tables also ``design`` (the bump's design name);
+        ``losses`` is the unit's loss waterfall (:func:`sbeh_yield.budgets.assessment.unit_losses`).
     stats : dict
         ``crossings, axles, vehicles_inserted, teleports, traffic_wall_s``, ``traffic`` (the
         traffic layer's accounting, :attr:`TrafficResult.stats`) and ``sumo_log`` (SUMO's
@@ -132,6 +135,7 @@ def run_unit(unit, progress: Callable[[float, int], None] | None = None, *, scen
     cr.insert(0, "seed", unit.seed)
     cr.insert(1, "day_type", unit.day_type)
     frames = {"crossings": cr, **chain.run(axles, cr, begin_s=unit.begin_s, end_s=unit.end_s, seed=unit.seed)}
+    frames["losses"] = am.unit_losses(frames["axles"], frames["hourly"], chain.devices, chain.battery)
     return frames, {**stats, "crossings": len(cr), "axles": len(frames["axles"])}
 
 
@@ -251,25 +255,18 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
                     on_unit(done, len(units), u, None)
         work = functools.partial(run_unit, scenario=scenario, designs=sets, traffic_store=str(st.root.resolve()),
                                  fork=fork_sumo(runner, len(todo), end - begin))
-        for unit, (frames, stats) in runner.run(todo, work, progress=progress):
-            if stats.get("code") != code_digest():  # the key promises this machine's code
-                raise InputError(f"worker {stats.get('host')} (pid {stats.get('pid')}) ran other sbeh-yield "
-                                 "sources than this process (install the same version on every worker; "
-                                 "do not edit the package during a run)", field=f"engine {getattr(runner, 'name', '?')}")
-            st.write(unit, frames, _manifest(unit, scenario, all_types[unit.day_type], stats, runner))
-            done += 1
-            if on_unit is not None:
-                on_unit(done, len(units), unit, stats)
-        tables = combine(st, units, all_types)
-        stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
-    from sbeh_yield.budgets.assessment import assess  # its kernel (sensitivity) loaded while SUMO ran
-
-    first = sets[choices[0]]
-    assessed, notes = assess(tables["axles"], tables["hourly"], tables["daily"], begin_s=begin, end_s=end,
-                             drive=drive, designs={d.name: d for s in sets.values() for d in s.values()},
-                             uncertainty=scenario.uncertainty, traffic_factors=scenario.traffic_factors,
-                             hourly_profile=scenario.hourly_profile, day_types={d.name: d for d in chosen} if set(tables["daily"]["day_type"]) else None)
+        with _session(runner, len(todo)) as run_on:  # the units, then the assessment's tasks
+            for unit, (frames, stats) in run_on(todo, work, progress):
+                _check_code(stats, runner)
+                st.write(unit, frames, _manifest(unit, scenario, all_types[unit.day_type], stats, runner))
+                done += 1
+                if on_unit is not None:
+                    on_unit(done, len(units), unit, stats)
+            tables = combine(st, units, all_types)
+            stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
+            assessed, notes = _assess(run_on, tables, scenario, sets, chosen, begin, end, drive)
     tables.update(assessed)
+    first = sets[choices[0]]
     provenance = {
         "scenario": scenario.name, "scenario_dir": str(scenario.dir), "seeds": list(seed_list),
         "design": sorted({d.name for s in sets.values() for d in s.values()}), "drive": drive,
@@ -284,6 +281,42 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
                      ran=[u.key for u in todo], reused=reused, design_choices=sets,
                      sumo_log=accounting.sumo_log_text(units, stats_of),
                      **{k: tables[k] for k in RunResult.REPORTS})
+
+
+def _session(runner, n_units: int):
+    """The engine's :meth:`~sbeh_yield.batch.engine.LocalEngine.session` (an engine without one:
+    its ``run``, a pool per call)."""
+    session = getattr(runner, "session", None)
+    return session(n_units) if session is not None else contextlib.nullcontext(runner.run)
+
+
+def _check_code(stats: dict, runner) -> None:
+    if stats.get("code") != code_digest():  # the key promises this machine's code
+        raise InputError(f"worker {stats.get('host')} (pid {stats.get('pid')}) ran other sbeh-yield "
+                         "sources than this process (install the same version on every worker; "
+                         "do not edit the package during a run)", field=f"engine {getattr(runner, 'name', '?')}")
+
+
+def _assess(run_on, tables: dict, scenario, sets: dict, chosen: list, begin_s: float, end_s: float,
+            drive: str) -> tuple[dict, list[str]]:
+    """The batch's assessment (:func:`sbeh_yield.budgets.assessment.assess`): the sensitivity's
+    re-harvest a bump at a time on the batch's workers (``run_on``), the loss waterfall of its
+    units (made with them), the rest here."""
+    designs = {d.name: d for s in sets.values() for d in s.values()}
+    tasks = am.sensitivity_tasks(tables["axles"], tables["daily"], drive=drive, designs=designs,
+                                 uncertainty=scenario.uncertainty)
+    done = dict(run_on(tasks, _bump_sensitivity))
+    sensitivity = am.join_sensitivities(tasks, [done[t][0]["sensitivity"] for t in tasks])
+    day_types = {d.name: d for d in chosen} if set(tables["daily"]["day_type"]) else None
+    return am.assess(tables["axles"], tables["hourly"], tables["daily"], begin_s=begin_s, end_s=end_s, drive=drive,
+                     designs=designs, uncertainty=scenario.uncertainty, traffic_factors=scenario.traffic_factors,
+                     hourly_profile=scenario.hourly_profile, day_types=day_types, sensitivity=sensitivity,
+                     losses=am.batch_losses(tables["losses"]))
+
+
+def _bump_sensitivity(task: am.SensitivityTask, progress=None) -> tuple[dict, dict]:
+    """An engine's work for a :class:`~sbeh_yield.budgets.assessment.SensitivityTask`."""
+    return {"sensitivity": am.bump_sensitivity(task)}, {}
 
 
 def _manifest(unit, scenario, day_type, stats: dict, runner) -> dict:

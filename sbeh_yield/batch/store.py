@@ -1,6 +1,6 @@
 """The store of finished units: one folder per unit key with its Parquet partitions and manifest.
 
-``<store>/<key>/`` holds ``crossings, axles, hourly, daily, classes, sizing, soc .parquet`` and
+``<store>/<key>/`` holds ``crossings, axles, hourly, daily, classes, sizing, soc, losses .parquet`` and
 ``manifest.json`` (unit, input file hashes, provenance, run statistics). It is written into a
 temporary folder beside it and renamed into place, so a folder exists only complete; a study
 started again runs only the units whose folder is missing (:func:`pending`).
@@ -21,7 +21,7 @@ from sbeh_yield.batch.units import Unit
 from sbeh_yield.output.parquet import write_parquet
 
 #: The tables of one unit, each a Parquet file in its store folder.
-PARTS = ("crossings", "axles", "hourly", "daily", "classes", "sizing", "soc")
+PARTS = ("crossings", "axles", "hourly", "daily", "classes", "sizing", "soc", "losses")
 MANIFEST = "manifest.json"
 
 

@@ -6,13 +6,20 @@ expanded to a day only by the scenario's stated hourly profile (:mod:`.profiles`
 the ``window`` table; whole days are used as they are. One design at a time (the exceedance is
 per bump and design); a year needs every day type that has days in it, else the yearly figures
 assume the days that ran stand for the year, and the provenance says so.
+
+:func:`assess` does it all in one process. A batch fans its two costly parts out instead, with
+the same results to the bit: the loss waterfall with its units (:func:`unit_losses`, joined by
+:func:`batch_losses`) and the sensitivity's re-harvest a bump at a time (:func:`sensitivity_tasks`,
+:func:`bump_sensitivity`, joined by :func:`join_sensitivities`); :func:`assess` takes both.
 """
 
 from __future__ import annotations
 
 import logging
 import math
+from dataclasses import dataclass
 
+import numpy as np
 import pandas as pd
 
 from sbeh_yield.budgets import exceedance as ex
@@ -34,7 +41,8 @@ def is_whole_days(begin_s: float, end_s: float) -> bool:
 def assess(axles: pd.DataFrame, hourly: pd.DataFrame, daily: pd.DataFrame, *, begin_s: float, end_s: float,
            drive: str, designs: dict | None = None, uncertainty: ex.Uncertainty | None = None,
            traffic_factors: se.TrafficFactors | None = None, hourly_profile: pr.HourlyProfile | None = None,
-           day_types: dict | None = None, devices=None, battery=None) -> tuple[dict[str, pd.DataFrame], list[str]]:
+           day_types: dict | None = None, devices=None, battery=None, sensitivity: dict | None = None,
+           losses: pd.DataFrame | None = None) -> tuple[dict[str, pd.DataFrame], list[str]]:
     """All assessment tables of a batch (see :data:`TABLES`) and notes on what they assume.
 
     Parameters
@@ -47,11 +55,14 @@ def assess(axles: pd.DataFrame, hourly: pd.DataFrame, daily: pd.DataFrame, *, be
         or None for the bundled defaults (counts mode).
     day_types : ``{name: DayType}`` of the scenario (None: one day type of 365 days).
     devices, battery : sizing inputs for the loss waterfall (None: ``data/devices.toml``).
+    sensitivity : ``{design name: sensitivity table}`` made elsewhere (:func:`join_sensitivities`);
+        a design it lacks is re-harvested here.
+    losses : the ``losses`` table made elsewhere (:func:`batch_losses`); None: made here.
     """
     from sbeh_yield.budgets.sizing import load_devices
 
     notes: list[str] = []
-    if not len(axles) or not (daily["vehicles"].sum() if "vehicles" in daily.columns else 0) > 0:
+    if not has_yield(axles, daily):
         notes.append("No vehicle crossed a bump in the simulated period: there is no yield to assess.")
         return {name: pd.DataFrame() for name in TABLES}, notes
     uncertainty = ex.load_uncertainty() if uncertainty is None else uncertainty
@@ -67,17 +78,25 @@ def assess(axles: pd.DataFrame, hourly: pd.DataFrame, daily: pd.DataFrame, *, be
     for design in names:
         pick = (lambda df: df[df["design"] == design]) if design is not None else (lambda df: df)
         tables = _one_design(pick(axles), pick(hourly), pick(daily), begin_s, end_s, drive, designs, profile,
-                             day_types, uncertainty, factors, devices, battery, notes)
+                             day_types, uncertainty, factors, devices, battery, notes,
+                             (sensitivity or {}).get(design), losses is None)
         for name, df in tables.items():
             if design is not None and "design" not in df.columns and len(df):
                 df.insert(0, "design", design)
             parts[name].append(df)
     out = {name: pd.concat(dfs, ignore_index=True) if dfs else pd.DataFrame() for name, dfs in parts.items()}
+    if losses is not None:
+        out["losses"] = losses
     return out, list(dict.fromkeys(notes))
 
 
+def has_yield(axles: pd.DataFrame, daily: pd.DataFrame) -> bool:
+    """Whether a vehicle crossed a bump in the tables (else there is nothing to assess)."""
+    return bool(len(axles)) and (daily["vehicles"].sum() if "vehicles" in daily.columns else 0) > 0
+
+
 def _one_design(axles, hourly, daily, begin_s, end_s, drive, designs, profile, day_types, uncertainty, factors,
-                devices, battery, notes) -> dict[str, pd.DataFrame]:
+                devices, battery, notes, sens=None, with_losses=True) -> dict[str, pd.DataFrame]:
     out: dict[str, pd.DataFrame] = {}
     if is_whole_days(begin_s, end_s):
         day_table, hour_table = daily, hourly
@@ -99,12 +118,13 @@ def _one_design(axles, hourly, daily, begin_s, end_s, drive, designs, profile, d
             notes.append(f"Day type(s) {', '.join(missing)} did not run: the yearly figures take the "
                          f"{sum(weights.values()):g} days of those that ran as they are (run --day-types all "
                          "for the year).")
-    a = ex.assess(axles, day_table, uncertainty, designs=designs, drive=drive, day_types=weights)
+    a = ex.assess(axles, day_table, uncertainty, designs=designs, drive=drive, day_types=weights, sens=sens)
     out.update(a)
     month_hour = se.month_hour_energy(hour_table, factors, day_weights=weights)
     out["month_hour"] = month_hour
     out["lifetime"] = se.lifetime(a["exceedance"], factors)
-    out["losses"] = _losses(axles, hourly, devices, battery)
+    if with_losses:
+        out["losses"] = _losses(axles, hourly, devices, battery)
     return out
 
 
@@ -120,6 +140,95 @@ def _losses(axles: pd.DataFrame, hourly: pd.DataFrame, devices, battery) -> pd.D
     return pd.concat(parts, ignore_index=True)
 
 
+# --- the costly parts, fanned out -------------------------------------------------------------
+
+def unit_losses(axles: pd.DataFrame, hourly: pd.DataFrame, devices=None, battery=None) -> pd.DataFrame:
+    """The loss waterfall of one unit of a batch (one seed, day type and design choice; tables with
+    ``seed``, ``day_type`` and ``design``), its rows labelled ``design, seed, day_type``."""
+    from sbeh_yield.budgets.sizing import load_devices
+
+    if devices is None or battery is None:
+        dev0, bat0 = load_devices()
+        devices = dev0 if devices is None else devices
+        battery = bat0 if battery is None else battery
+    out = lo.loss_waterfall(axles, hourly, devices, battery)
+    design_of = dict(zip(hourly["bump_id"].astype(str), hourly["design"]))
+    out.insert(0, "design", out["bump_id"].map(design_of))
+    out.insert(2, "day_type", hourly["day_type"].iloc[0] if len(hourly) else "")
+    return out
+
+
+def batch_losses(units: pd.DataFrame) -> pd.DataFrame:
+    """The ``losses`` table of a batch from its units' (:func:`unit_losses`, concatenated in batch
+    order) as :func:`assess` makes it: design by design (sorted), day types in batch order, seeds
+    ascending; ``day_type`` only where a design has several."""
+    parts = []
+    for _, g in units.groupby("design", sort=True):
+        order = np.lexsort((g["seed"].to_numpy(), pd.factorize(g["day_type"])[0]))  # stable
+        g = g.iloc[order]
+        parts.append(g if g["day_type"].nunique() > 1 else g.drop(columns="day_type"))
+    return pd.concat(parts, ignore_index=True) if parts else pd.DataFrame()
+
+
+@dataclass(frozen=True, eq=False)
+class SensitivityTask:
+    """The sensitivity of one bump of one design: its axles (every seed and day type) and rank."""
+
+    design: str | None
+    bump_id: str
+    rank: int  #: the bump's rank among the design's bumps with axles (seeds its sample)
+    axles: pd.DataFrame
+    designs: dict | None
+    drive: str
+    uncertainty: ex.Uncertainty
+    max_vehicles_per_bump: int | None = 100
+
+    def label(self) -> str:
+        return f"sensitivity {self.design} {self.bump_id}"
+
+
+def sensitivity_tasks(axles: pd.DataFrame, daily: pd.DataFrame, *, drive: str, designs: dict | None,
+                      uncertainty: ex.Uncertainty, max_vehicles_per_bump: int | None = 100) -> list[SensitivityTask]:
+    """One :class:`SensitivityTask` per design and bump with axles (none without a yield); the
+    vehicles re-harvested per bump as :func:`assess` samples them."""
+    if not has_yield(axles, daily):
+        return []
+    labelled = "design" in daily.columns and "design" in axles.columns
+    names = sorted(daily["design"].unique()) if labelled and len(daily) else [None]
+    tasks = []
+    for design in names:
+        picked = axles[axles["design"] == design] if design is not None else axles
+        for rank, (bump, g) in enumerate(picked.groupby("bump_id", sort=True)):
+            tasks.append(SensitivityTask(design, bump, rank, g, designs, drive, uncertainty, max_vehicles_per_bump))
+    return tasks
+
+
+def bump_sensitivity(task: SensitivityTask) -> pd.DataFrame:
+    """The sensitivity rows of one bump, as :func:`sbeh_yield.budgets.exceedance.sensitivity`
+    gives them for it among its design's bumps."""
+    return ex.uncertainty_sensitivity(task.axles, task.uncertainty, designs=task.designs, drive=task.drive,
+                                      max_vehicles_per_bump=task.max_vehicles_per_bump,
+                                      bump_rank={task.bump_id: task.rank})
+
+
+#: Rows :func:`sbeh_yield.budgets.exceedance.sensitivity` appends after every bump's re-harvest.
+_PER_TABLE_ROWS = ("heavy_vehicle_share", "demand")
+
+
+def join_sensitivities(tasks: list[SensitivityTask], tables: list[pd.DataFrame]) -> dict:
+    """``{design: sensitivity table}`` from the tables of ``tasks``, rows in the order of one call
+    for the whole design (every bump's re-harvest rows, then every bump's mix and demand rows)."""
+    by_design: dict = {}
+    for task, table in sorted(zip(tasks, tables), key=lambda tt: (str(tt[0].design), tt[0].rank)):
+        by_design.setdefault(task.design, []).append(table)
+    out = {}
+    for design, parts in by_design.items():
+        tail = [p["parameter"].isin(_PER_TABLE_ROWS) for p in parts]
+        out[design] = pd.concat([p[~t] for p, t in zip(parts, tail)] + [p[t] for p, t in zip(parts, tail)],
+                                ignore_index=True)
+    return out
+
+
 def monthly(month_hour: pd.DataFrame, energy: str = "energy_delivered_wh") -> pd.DataFrame:
     """Per bump and month the average day [kWh/d] from the month-by-hour table (for the report page)."""
     keys = [c for c in ("design", "bump_id") if c in month_hour.columns]
@@ -128,4 +237,5 @@ def monthly(month_hour: pd.DataFrame, energy: str = "energy_delivered_wh") -> pd
     return g
 
 
-__all__ = ["assess", "monthly", "is_whole_days", "TABLES"]
+__all__ = ["assess", "monthly", "is_whole_days", "has_yield", "unit_losses", "batch_losses", "SensitivityTask",
+           "sensitivity_tasks", "bump_sensitivity", "join_sensitivities", "TABLES"]

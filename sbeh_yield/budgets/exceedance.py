@@ -194,11 +194,15 @@ def load_uncertainty(path: str | Path | None = None) -> Uncertainty:
 
 # --- sensitivity by re-harvesting ------------------------------------------------------------
 
-def sample_vehicles(axles: pd.DataFrame, max_vehicles_per_bump: int | None, seed: int = 0) -> pd.DataFrame:
+def sample_vehicles(axles: pd.DataFrame, max_vehicles_per_bump: int | None, seed: int = 0,
+                    bump_rank: Mapping[str, int] | None = None) -> pd.DataFrame:
     """Every axle of at most ``max_vehicles_per_bump`` vehicles per bump (seeded, without replacement).
 
     A vehicle is a (``seed``, ``vehicle_id``) pair at a bump; all its axles are kept, so the
-    axle-to-axle interaction within a vehicle stays. None keeps every vehicle.
+    axle-to-axle interaction within a vehicle stays. None keeps every vehicle. Each bump's draw
+    is seeded by ``seed`` and the bump's rank among the bumps of ``axles`` (sorted), or among
+    those of the whole table the axles were taken from (``bump_rank``: bump -> rank), so that a
+    bump's sample is the same alone or with the others.
     """
     if max_vehicles_per_bump is None:
         return axles
@@ -207,7 +211,7 @@ def sample_vehicles(axles: pd.DataFrame, max_vehicles_per_bump: int | None, seed
     for i, (bump, g) in enumerate(axles.groupby("bump_id", sort=True)):
         vehicles = g[keys].drop_duplicates()
         if len(vehicles) > max_vehicles_per_bump:
-            rng = np.random.default_rng([int(seed), i])
+            rng = np.random.default_rng([int(seed), i if bump_rank is None else int(bump_rank[bump])])
             vehicles = vehicles.iloc[np.sort(rng.choice(len(vehicles), max_vehicles_per_bump,
                                                         replace=False))]
         keep.append(g.merge(vehicles, on=keys, how="inner"))
@@ -225,7 +229,8 @@ def _designs_of(axles: pd.DataFrame, designs) -> dict[str, Design]:
 def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | None = None, *,
                 drive: str = "mmr", parameters: Iterable[str] | None = None,
                 rel_step: float | Mapping[str, float] = 0.05,
-                max_vehicles_per_bump: int | None = 100, seed: int = 0) -> pd.DataFrame:
+                max_vehicles_per_bump: int | None = 100, seed: int = 0,
+                bump_rank: Mapping[str, int] | None = None) -> pd.DataFrame:
     """Elasticity of each bump's daily energy to design parameters, speed and axle loads.
 
     Each parameter is scaled by ``1 + h`` and ``1 - h`` and the sampled axles are re-harvested
@@ -256,6 +261,9 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
         Vehicles sampled per bump for the re-harvests (None: all; see :func:`sample_vehicles`).
     seed : int
         Seed of the sample.
+    bump_rank : mapping bump -> int, optional
+        The bumps' ranks in the table ``axles`` were taken from (:func:`sample_vehicles`): one
+        bump's rows give the rows the whole table gives for it.
 
     Returns
     -------
@@ -278,7 +286,7 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
     if "design" not in base.columns:
         base["design"] = next(iter(by_name))
     base["design"] = base["design"].astype(str)
-    sample = sample_vehicles(base, max_vehicles_per_bump, seed)
+    sample = sample_vehicles(base, max_vehicles_per_bump, seed, bump_rank)
     keys = [c for c in ("seed", "bump_id", "lane_index") if c in sample.columns]
     cols = list(dict.fromkeys(keys + ["vehicle_id", "time_s", "speed_mps", "axle_load_kg",
                                       "axle_model", "design"]))
@@ -619,22 +627,34 @@ def exceedance(daily: pd.DataFrame, budget: pd.DataFrame, uncertainty: Uncertain
 def assess(axles: pd.DataFrame, daily: pd.DataFrame, uncertainty: Uncertainty, *,
            designs: Design | Mapping[str, Design] | None = None, drive: str = "mmr",
            day_types: Mapping | None = None, energy: str = "energy_delivered_wh",
-           max_vehicles_per_bump: int | None = 100) -> dict[str, pd.DataFrame]:
+           max_vehicles_per_bump: int | None = 100, sens: pd.DataFrame | None = None) -> dict[str, pd.DataFrame]:
     """Sensitivity, uncertainty budget and exceedance in one call: ``{"sensitivity", "uncertainty", "exceedance"}``.
 
-    Only the design parameters that ``uncertainty.model_pct`` names are re-harvested, each (and
-    speed and axle load) at +-1 sigma of its uncertainty, clipped to [:data:`MIN_STEP`,
-    :data:`MAX_STEP`]. Parameters as :func:`sensitivity` and :func:`exceedance`.
+    The sensitivity is :func:`uncertainty_sensitivity` (or ``sens``, made by it elsewhere, e.g. a
+    bump at a time). Parameters as :func:`sensitivity` and :func:`exceedance`.
     """
+    if sens is None:
+        sens = uncertainty_sensitivity(axles, uncertainty, designs=designs, drive=drive,
+                                       max_vehicles_per_bump=max_vehicles_per_bump)
+    budget = uncertainty_budget(daily, sens, uncertainty, day_types=day_types, energy=energy)
+    return {"sensitivity": sens, "uncertainty": budget,
+            "exceedance": exceedance(daily, budget, uncertainty, day_types=day_types, energy=energy)}
+
+
+def uncertainty_sensitivity(axles: pd.DataFrame, uncertainty: Uncertainty, *,
+                            designs: Design | Mapping[str, Design] | None = None, drive: str = "mmr",
+                            max_vehicles_per_bump: int | None = 100,
+                            bump_rank: Mapping[str, int] | None = None) -> pd.DataFrame:
+    """:func:`sensitivity` as the uncertainty budget needs it: only the design parameters that
+    ``uncertainty.model_pct`` names are re-harvested, each (and speed and axle load) at +-1 sigma
+    of its uncertainty, clipped to [:data:`MIN_STEP`, :data:`MAX_STEP`]; the sample seeded by
+    ``uncertainty.seed``."""
     u = uncertainty
     steps = {p: v for p, v in u.model_pct.items()}
     steps.update(speed_mps=u.speed_pct, axle_load_kg=u.vehicle_mass_pct)
     steps = {p: min(max(v / 100.0, MIN_STEP), MAX_STEP) for p, v in steps.items()}
-    sens = sensitivity(axles, designs, drive=drive, parameters=sorted(u.model_pct), rel_step=steps,
-                       max_vehicles_per_bump=max_vehicles_per_bump, seed=u.seed)
-    budget = uncertainty_budget(daily, sens, uncertainty, day_types=day_types, energy=energy)
-    return {"sensitivity": sens, "uncertainty": budget,
-            "exceedance": exceedance(daily, budget, uncertainty, day_types=day_types, energy=energy)}
+    return sensitivity(axles, designs, drive=drive, parameters=sorted(u.model_pct), rel_step=steps,
+                       max_vehicles_per_bump=max_vehicles_per_bump, seed=u.seed, bump_rank=bump_rank)
 
 
 def units(energy: str = "energy_delivered_wh") -> dict[str, str]:
