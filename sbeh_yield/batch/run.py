@@ -181,17 +181,17 @@ def _keep_traffic(folder: Path, crossings: pd.DataFrame, axles: pd.DataFrame, st
         pass
 
 
-def combine(store: UnitStore, units: Sequence, day_types: dict) -> dict[str, pd.DataFrame]:
-    """The batch's tables from its store partitions (in batch order), with summaries and the year.
+def combine(store: UnitStore, units: Sequence, day_types: dict, read: dict | None = None) -> dict[str, pd.DataFrame]:
+    """The batch's tables from its store partitions (in batch order), with summaries and the year;
+    ``read``: parts already combined (:func:`combine_part`).
 
     Always read back from the partitions, so a batch gives the same tables whichever engine ran
     it and whether its units were run now or found in the store.
     """
-    out = {}
+    out = dict(read or {})
     for part in PARTS:
-        frames = [store.read(u.key, part) for u in units]
-        frames = [f for f in frames if len(f)] or frames[:1]
-        out[part] = pd.concat(frames, ignore_index=True)
+        if part not in out:
+            out[part] = combine_part(store, units, part)
     rows = []
     for (design, day_type), g in out["daily"].groupby(["design", "day_type"], sort=False):
         s = budget.seed_summary(g)
@@ -201,6 +201,13 @@ def combine(store: UnitStore, units: Sequence, day_types: dict) -> dict[str, pd.
     out["summary"] = pd.concat(rows, ignore_index=True)
     out["annual"] = annual_budget(out["daily"], day_types)
     return out
+
+
+def combine_part(store: UnitStore, units: Sequence, part: str) -> pd.DataFrame:
+    """One table of the batch from its units' partitions, in batch order."""
+    frames = [store.read(u.key, part) for u in units]
+    frames = [f for f in frames if len(f)] or frames[:1]
+    return pd.concat(frames, ignore_index=True)
 
 
 def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = None,
@@ -262,9 +269,11 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
                 done += 1
                 if on_unit is not None:
                     on_unit(done, len(units), unit, stats)
-            tables = combine(st, units, all_types)
+            read = {p: combine_part(st, units, p) for p in ("axles", "daily")}
+            sensitivity = _submit_sensitivity(run_on, read["axles"], read["daily"], scenario, sets, drive)
+            tables = combine(st, units, all_types, read)  # while the workers re-harvest
             stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
-            assessed, notes = _assess(run_on, tables, scenario, sets, chosen, begin, end, drive)
+            assessed, notes = _assess(sensitivity, tables, scenario, sets, chosen, begin, end, drive)
     tables.update(assessed)
     first = sets[choices[0]]
     provenance = {
@@ -297,16 +306,27 @@ def _check_code(stats: dict, runner) -> None:
                          "do not edit the package during a run)", field=f"engine {getattr(runner, 'name', '?')}")
 
 
-def _assess(run_on, tables: dict, scenario, sets: dict, chosen: list, begin_s: float, end_s: float,
+def _designs(sets: dict) -> dict:
+    """``{design name: Design}`` of every design choice of a batch."""
+    return {d.name: d for s in sets.values() for d in s.values()}
+
+
+def _submit_sensitivity(run_on, axles: pd.DataFrame, daily: pd.DataFrame, scenario, sets: dict, drive: str):
+    """The sensitivity's re-harvest a bump at a time, submitted to the batch's workers (``run_on``):
+    its tasks and the iterator of their results."""
+    tasks = am.sensitivity_tasks(axles, daily, drive=drive, designs=_designs(sets), uncertainty=scenario.uncertainty)
+    return tasks, run_on(tasks, _bump_sensitivity)
+
+
+def _assess(sensitivity, tables: dict, scenario, sets: dict, chosen: list, begin_s: float, end_s: float,
             drive: str) -> tuple[dict, list[str]]:
-    """The batch's assessment (:func:`sbeh_yield.budgets.assessment.assess`): the sensitivity's
-    re-harvest a bump at a time on the batch's workers (``run_on``), the loss waterfall of its
-    units (made with them), the rest here."""
-    designs = {d.name: d for s in sets.values() for d in s.values()}
-    tasks = am.sensitivity_tasks(tables["axles"], tables["daily"], drive=drive, designs=designs,
-                                 uncertainty=scenario.uncertainty)
-    done = dict(run_on(tasks, _bump_sensitivity))
+    """The batch's assessment (:func:`sbeh_yield.budgets.assessment.assess`): the sensitivity a
+    bump at a time (``sensitivity``: :func:`_submit_sensitivity`), the loss waterfall of its units
+    (made with them), the rest here."""
+    tasks, results = sensitivity
+    done = dict(results)
     sensitivity = am.join_sensitivities(tasks, [done[t][0]["sensitivity"] for t in tasks])
+    designs = _designs(sets)
     day_types = {d.name: d for d in chosen} if set(tables["daily"]["day_type"]) else None
     return am.assess(tables["axles"], tables["hourly"], tables["daily"], begin_s=begin_s, end_s=end_s, drive=drive,
                      designs=designs, uncertainty=scenario.uncertainty, traffic_factors=scenario.traffic_factors,
@@ -329,4 +349,4 @@ def _manifest(unit, scenario, day_type, stats: dict, runner) -> dict:
             "stats": stats, "written_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
 
 
-__all__ = ["run_scenario", "run_unit", "combine", "choose_seeds", "traffic_key", "fork_sumo", "RunResult"]
+__all__ = ["run_scenario", "run_unit", "combine", "combine_part", "choose_seeds", "traffic_key", "fork_sumo", "RunResult"]
