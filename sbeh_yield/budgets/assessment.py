@@ -183,9 +183,6 @@ class SensitivityTask:
     uncertainty: ex.Uncertainty
     max_vehicles_per_bump: int | None = 100
 
-    def label(self) -> str:
-        return f"sensitivity {self.design} {self.bump_id}"
-
 
 def sensitivity_tasks(axles: pd.DataFrame, daily: pd.DataFrame, *, drive: str, designs: dict | None,
                       uncertainty: ex.Uncertainty, max_vehicles_per_bump: int | None = 100) -> list[SensitivityTask]:
