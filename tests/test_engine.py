@@ -75,8 +75,8 @@ ASSESSMENT = ("window", "exceedance", "uncertainty", "sensitivity", "month_hour"
 
 def test_the_fanned_out_assessment_is_the_one_call_assessment(serial, pooled):
     """The pool's workers re-harvest the sensitivity a bump at a time and make each unit's loss
-    waterfall; the tables are those of :func:`assess` in one call, to the bit, and the same in
-    this process."""
+    waterfall; the tables are those of :func:`assess` in one call, to the bit, and those of the
+    batch run in this process (one call there, the units' loss waterfalls joined)."""
     from sbeh_yield.budgets.assessment import assess
 
     (a, _), (b, _) = serial, pooled
@@ -97,13 +97,15 @@ def test_a_bump_at_a_time_is_the_sensitivity_of_all_bumps(pooled):
 
     b, _ = pooled
     u = b.scenario.uncertainty
-    tasks = am.sensitivity_tasks(b.axles, b.daily, drive="mmr", designs=None, uncertainty=u, max_vehicles_per_bump=5)
-    assert len(tasks) == b.axles["bump_id"].nunique() > 1
-    joined = am.join_sensitivities(tasks, [am.bump_sensitivity(t) for t in tasks])
-    for design, table in joined.items():
-        whole = uncertainty_sensitivity(b.axles[b.axles["design"] == design], u, max_vehicles_per_bump=5)
-        assert (whole["sample_vehicles"] == 5).any()  # the draws matter
-        pd.testing.assert_frame_equal(table, whole, check_exact=True)
+    for per_bump in (True, False):
+        tasks = am.sensitivity_tasks(b.axles, b.daily, drive="mmr", designs=None, uncertainty=u, per_bump=per_bump,
+                                     max_vehicles_per_bump=5)
+        assert len(tasks) == (b.axles["bump_id"].nunique() if per_bump else 1) and len(tasks[0].axles)
+        joined = am.join_sensitivities(tasks, [am.bump_sensitivity(t) for t in tasks])
+        for design, table in joined.items():
+            whole = uncertainty_sensitivity(b.axles[b.axles["design"] == design], u, max_vehicles_per_bump=5)
+            assert (whole["sample_vehicles"] == 5).any()  # the draws matter
+            pd.testing.assert_frame_equal(table, whole, check_exact=True)
 
 
 def test_unit_losses_join_in_the_one_call_order_whatever_the_seed_order(pooled):

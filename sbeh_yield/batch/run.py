@@ -270,7 +270,8 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
                 if on_unit is not None:
                     on_unit(done, len(units), unit, stats)
             read = {p: combine_part(st, units, p) for p in ("axles", "daily")}
-            sensitivity = _submit_sensitivity(run_on, read["axles"], read["daily"], scenario, sets, drive)
+            sensitivity = _submit_sensitivity(run_on, _task_workers(runner, len(todo)), read["axles"],
+                                              read["daily"], scenario, sets, drive)
             tables = combine(st, units, all_types, read)  # while the workers re-harvest
             stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
             assessed, notes = _assess(sensitivity, tables, scenario, sets, chosen, begin, end, drive)
@@ -311,21 +312,36 @@ def _designs(sets: dict) -> dict:
     return {d.name: d for s in sets.values() for d in s.values()}
 
 
-def _submit_sensitivity(run_on, axles: pd.DataFrame, daily: pd.DataFrame, scenario, sets: dict, drive: str):
-    """The sensitivity's re-harvest a bump at a time, submitted to the batch's workers (``run_on``):
-    its tasks and the iterator of their results."""
-    tasks = am.sensitivity_tasks(axles, daily, drive=drive, designs=_designs(sets), uncertainty=scenario.uncertainty)
+def _task_workers(runner, n_units: int) -> int:
+    """Workers a batch's session gives its tasks: 0 when they run in this process, else the
+    pool's size (a cluster: at least 2)."""
+    if getattr(runner, "runs_here", lambda n: False)(n_units):
+        return 0
+    return getattr(runner, "size", lambda n: 2)(n_units)
+
+
+def _submit_sensitivity(run_on, workers: int, axles: pd.DataFrame, daily: pd.DataFrame, scenario, sets: dict,
+                        drive: str):
+    """The sensitivity's re-harvest submitted to the batch's ``workers`` (``run_on``), a bump at a
+    time where there are several, a design at a time for one: its tasks and the iterator of their
+    results. None in this process (:func:`_assess` makes it in one call there: the kernel's threads
+    share a design's series better than a bump's)."""
+    if not workers:
+        return None
+    tasks = am.sensitivity_tasks(axles, daily, drive=drive, designs=_designs(sets), uncertainty=scenario.uncertainty,
+                                 per_bump=workers > 1)
     return tasks, run_on(tasks, _bump_sensitivity)
 
 
 def _assess(sensitivity, tables: dict, scenario, sets: dict, chosen: list, begin_s: float, end_s: float,
             drive: str) -> tuple[dict, list[str]]:
-    """The batch's assessment (:func:`sbeh_yield.budgets.assessment.assess`): the sensitivity a
-    bump at a time (``sensitivity``: :func:`_submit_sensitivity`), the loss waterfall of its units
-    (made with them), the rest here."""
-    tasks, results = sensitivity
-    done = dict(results)
-    sensitivity = am.join_sensitivities(tasks, [done[t][0]["sensitivity"] for t in tasks])
+    """The batch's assessment (:func:`sbeh_yield.budgets.assessment.assess`): the sensitivity from
+    the batch's workers (``sensitivity``: :func:`_submit_sensitivity`; None: made here), the loss
+    waterfall of its units (made with them), the rest here."""
+    if sensitivity is not None:
+        tasks, results = sensitivity
+        done = dict(results)
+        sensitivity = am.join_sensitivities(tasks, [done[t][0]["sensitivity"] for t in tasks])
     designs = _designs(sets)
     day_types = {d.name: d for d in chosen} if set(tables["daily"]["day_type"]) else None
     return am.assess(tables["axles"], tables["hourly"], tables["daily"], begin_s=begin_s, end_s=end_s, drive=drive,

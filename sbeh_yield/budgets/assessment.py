@@ -172,11 +172,11 @@ def batch_losses(units: pd.DataFrame) -> pd.DataFrame:
 
 @dataclass(frozen=True, eq=False)
 class SensitivityTask:
-    """The sensitivity of one bump of one design: its axles (every seed and day type) and rank."""
+    """The sensitivity of some bumps of one design: their axles (every seed and day type) and
+    their ranks among the design's bumps with axles (each seeds that bump's sample)."""
 
     design: str | None
-    bump_id: str
-    rank: int  #: the bump's rank among the design's bumps with axles (seeds its sample)
+    ranks: dict  #: bump_id -> rank
     axles: pd.DataFrame
     designs: dict | None
     drive: str
@@ -185,9 +185,11 @@ class SensitivityTask:
 
 
 def sensitivity_tasks(axles: pd.DataFrame, daily: pd.DataFrame, *, drive: str, designs: dict | None,
-                      uncertainty: ex.Uncertainty, max_vehicles_per_bump: int | None = 100) -> list[SensitivityTask]:
-    """One :class:`SensitivityTask` per design and bump with axles (none without a yield); the
-    vehicles re-harvested per bump as :func:`assess` samples them."""
+                      uncertainty: ex.Uncertainty, per_bump: bool = True,
+                      max_vehicles_per_bump: int | None = 100) -> list[SensitivityTask]:
+    """The sensitivity's re-harvests as tasks: one per design and bump with axles (``per_bump``),
+    else one per design; none without a yield. Vehicles are sampled per bump as :func:`assess`
+    samples them."""
     if not has_yield(axles, daily):
         return []
     labelled = "design" in daily.columns and "design" in axles.columns
@@ -195,17 +197,19 @@ def sensitivity_tasks(axles: pd.DataFrame, daily: pd.DataFrame, *, drive: str, d
     tasks = []
     for design in names:
         picked = axles[axles["design"] == design] if design is not None else axles
-        for rank, (bump, g) in enumerate(picked.groupby("bump_id", sort=True)):
-            tasks.append(SensitivityTask(design, bump, rank, g, designs, drive, uncertainty, max_vehicles_per_bump))
+        ranks = {b: i for i, b in enumerate(sorted(picked["bump_id"].unique()))}
+        groups = [(rows, {b: ranks[b]}) for b, rows in picked.groupby("bump_id", sort=True)] if per_bump \
+            else [(picked, ranks)]
+        tasks += [SensitivityTask(design, r, rows, designs, drive, uncertainty, max_vehicles_per_bump)
+                  for rows, r in groups]
     return tasks
 
 
 def bump_sensitivity(task: SensitivityTask) -> pd.DataFrame:
-    """The sensitivity rows of one bump, as :func:`sbeh_yield.budgets.exceedance.sensitivity`
-    gives them for it among its design's bumps."""
+    """The sensitivity rows of a task's bumps, as :func:`sbeh_yield.budgets.exceedance.sensitivity`
+    gives them for those bumps among their design's."""
     return ex.uncertainty_sensitivity(task.axles, task.uncertainty, designs=task.designs, drive=task.drive,
-                                      max_vehicles_per_bump=task.max_vehicles_per_bump,
-                                      bump_rank={task.bump_id: task.rank})
+                                      max_vehicles_per_bump=task.max_vehicles_per_bump, bump_rank=task.ranks)
 
 
 #: Rows :func:`sbeh_yield.budgets.exceedance.sensitivity` appends after every bump's re-harvest.
@@ -216,7 +220,7 @@ def join_sensitivities(tasks: list[SensitivityTask], tables: list[pd.DataFrame])
     """``{design: sensitivity table}`` from the tables of ``tasks``, rows in the order of one call
     for the whole design (every bump's re-harvest rows, then every bump's mix and demand rows)."""
     by_design: dict = {}
-    for task, table in sorted(zip(tasks, tables), key=lambda tt: (str(tt[0].design), tt[0].rank)):
+    for task, table in sorted(zip(tasks, tables), key=lambda tt: (str(tt[0].design), min(tt[0].ranks.values()))):
         by_design.setdefault(task.design, []).append(table)
     out = {}
     for design, parts in by_design.items():
