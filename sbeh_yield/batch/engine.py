@@ -88,23 +88,39 @@ def _numba_threads_now() -> int:
 
 
 def _init_pool_worker(threads: int) -> None:
-    """Pool initializer: numba threads before numba starts its pool (and after, if it already has)."""
+    """Pool initializer: numba threads before numba starts its pool (and after, if it already has);
+    the worker exits without the interpreter's last garbage collections, as the program does
+    (:func:`sbeh_yield.cli.main.command_line`: its tables are written and sent by then, and
+    ``atexit`` work still runs), so that a pool's shutdown does not wait for them."""
+    import atexit
+    import gc
+
     os.environ["NUMBA_NUM_THREADS"] = str(threads)
     _set_numba_threads(threads)
+    atexit.register(gc.freeze)
 
 
-def _pool_task(work: Callable, unit: Unit):
+def _kept(unit: Unit, result: tuple, keep: Callable | None) -> tuple:
+    """``result`` as it goes back to the caller: ``keep(unit, frames, stats)`` done here, then
+    only the stats travel (``(None, stats)``)."""
+    if keep is None:
+        return result
+    keep(unit, *result)
+    return None, result[1]
+
+
+def _pool_task(work: Callable, unit: Unit, keep: Callable | None = None):
     with _portable_errors():
-        return execute(work, unit)
+        return _kept(unit, execute(work, unit), keep)
 
 
-def _dask_task(unit: Unit, work: Callable, workers_per_host: dict[str, int]):
+def _dask_task(unit: Unit, work: Callable, workers_per_host: dict[str, int], keep: Callable | None = None):
     """A Dask task: threads = this host's cores over the workers the scheduler knows on it."""
     from distributed import get_worker
 
     addr = get_worker().address
     with _portable_errors():
-        return execute(work, unit, threads=numba_threads(workers_per_host.get(addr, cores())))
+        return _kept(unit, execute(work, unit, threads=numba_threads(workers_per_host.get(addr, cores()))), keep)
 
 
 @contextlib.contextmanager
@@ -133,6 +149,8 @@ class LocalEngine:
     """
 
     name = "local"
+    #: The workers see the caller's files (the store): results may be kept where they are made.
+    shares_files = True
 
     def __init__(self, workers: int | None = None, in_process: bool | None = None):
         self.workers, self.in_process = check_workers(workers), in_process
@@ -152,9 +170,11 @@ class LocalEngine:
 
     @contextlib.contextmanager
     def session(self, n_units: int):
-        """Yield ``run(items, work, progress=None)``, which submits ``items`` at once and returns
-        an iterator of ``(item, work(item))`` as they finish; every call runs on the same pool of
-        :meth:`size` workers, or in this process, in order, when :meth:`runs_here`."""
+        """Yield ``run(items, work, progress=None, keep=None)``, which submits ``items`` at once
+        and returns an iterator of ``(item, work(item))`` as they finish; every call runs on the
+        same pool of :meth:`size` workers, or in this process, in order, when :meth:`runs_here`.
+        With ``keep``, ``keep(item, frames, stats)`` runs where the item ran and only ``(None,
+        stats)`` comes back."""
         if self.runs_here(n_units):
             yield _run_here
             return
@@ -175,6 +195,8 @@ class DaskEngine:
     for a ``LocalCluster`` of ``workers`` single-threaded worker processes on this machine."""
 
     name = "dask"
+    #: A cluster's workers may not see the caller's files: results come back to the caller.
+    shares_files = False
 
     def __init__(self, scheduler=None, workers: int | None = None):
         self.scheduler, self.workers = scheduler, check_workers(workers)
@@ -231,16 +253,18 @@ class DaskEngine:
             yield functools.partial(_run_on_cluster, client, workers_per_host)
 
 
-def _run_here(items: list, work: Callable, progress: Callable | None = None) -> Iterator[tuple]:
+def _run_here(items: list, work: Callable, progress: Callable | None = None,
+              keep: Callable | None = None) -> Iterator[tuple]:
     """Each item in this process, in order (``progress(seed, sim_time_s, crossings)`` for units)."""
     for u in items:
         report = None if progress is None else (lambda t, c, s=u.seed: progress(s, t, c))
-        yield u, execute(work, u, progress=report)
+        yield u, _kept(u, execute(work, u, progress=report), keep)
 
 
-def _run_on_pool(pool, items: list, work: Callable, progress: Callable | None = None) -> Iterator[tuple]:
+def _run_on_pool(pool, items: list, work: Callable, progress: Callable | None = None,
+                 keep: Callable | None = None) -> Iterator[tuple]:
     """Submit every item to ``pool`` now; an iterator of ``(item, result)`` as they finish."""
-    futures = {pool.submit(_pool_task, work, u): u for u in items}
+    futures = {pool.submit(_pool_task, work, u, keep): u for u in items}
     return _pool_results(futures)
 
 
@@ -256,10 +280,10 @@ def _pool_results(futures: dict) -> Iterator[tuple]:
 
 
 def _run_on_cluster(client, workers_per_host: dict, items: list, work: Callable,
-                    progress: Callable | None = None) -> Iterator[tuple]:
+                    progress: Callable | None = None, keep: Callable | None = None) -> Iterator[tuple]:
     """Submit every item to the cluster now; an iterator of ``(item, result)`` as they finish."""
-    futures = client.map(_dask_task, items, work=work, workers_per_host=workers_per_host, pure=False) \
-        if items else []
+    futures = client.map(_dask_task, items, work=work, workers_per_host=workers_per_host, keep=keep,
+                         pure=False) if items else []
     return _cluster_results(client, futures, {f.key: u for f, u in zip(futures, items)})
 
 

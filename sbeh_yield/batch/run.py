@@ -262,10 +262,15 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
                     on_unit(done, len(units), u, None)
         work = functools.partial(run_unit, scenario=scenario, designs=sets, traffic_store=str(st.root.resolve()),
                                  fork=fork_sumo(runner, len(todo), end - begin))
+        keep = functools.partial(_keep_unit, store=str(st.root.resolve()), scenario=scenario,
+                                 engine=getattr(runner, "name", type(runner).__name__), code=code_digest())
         with _session(runner, len(todo)) as run_on:  # the units, then the assessment's tasks
-            for unit, (frames, stats) in run_on(todo, work, progress):
-                _check_code(stats, runner)
-                st.write(unit, frames, _manifest(unit, scenario, all_types[unit.day_type], stats, runner))
+            # where the workers see the store, each writes its units' partitions (the tables
+            # need not travel, nor this process write them while the workers run)
+            for unit, (frames, stats) in run_on(todo, work, progress,
+                                                keep if getattr(runner, "shares_files", False) else None):
+                if frames is not None:
+                    keep(unit, frames, stats)
                 done += 1
                 if on_unit is not None:
                     on_unit(done, len(units), unit, stats)
@@ -300,11 +305,14 @@ def _session(runner, n_units: int):
     return session(n_units) if session is not None else contextlib.nullcontext(runner.run)
 
 
-def _check_code(stats: dict, runner) -> None:
-    if stats.get("code") != code_digest():  # the key promises this machine's code
+def _keep_unit(unit, frames: dict, stats: dict, *, store: str, scenario, engine: str, code: str) -> None:
+    """A finished unit's partition into the store, where it ran or in this process; ``code``: the
+    digest of the caller's sources, which the unit's key promises."""
+    if stats.get("code") != code:
         raise InputError(f"worker {stats.get('host')} (pid {stats.get('pid')}) ran other sbeh-yield "
-                         "sources than this process (install the same version on every worker; "
-                         "do not edit the package during a run)", field=f"engine {getattr(runner, 'name', '?')}")
+                         "sources than the process that planned the units (install the same version on every "
+                         "worker; do not edit the package during a run)", field=f"engine {engine}")
+    UnitStore(store).write(unit, frames, _manifest(unit, scenario, scenario.day_types[unit.day_type], stats, engine))
 
 
 def _designs(sets: dict) -> dict:
@@ -355,13 +363,12 @@ def _bump_sensitivity(task: am.SensitivityTask, progress=None) -> tuple[dict, di
     return {"sensitivity": am.bump_sensitivity(task)}, {}
 
 
-def _manifest(unit, scenario, day_type, stats: dict, runner) -> dict:
+def _manifest(unit, scenario, day_type, stats: dict, engine: str) -> dict:
     """What a unit's store folder records besides its tables."""
     return {"key": unit.key, "unit": asdict(unit), "day_type": day_type.spec(),
             "inputs": unit_inputs(unit, scenario, day_type),
             "provenance": {"package": "sbeh-yield", "version": __version__, "scenario": scenario.name,
-                           "engine": getattr(runner, "name", type(runner).__name__),
-                           "code": code_digest()},
+                           "engine": engine, "code": code_digest()},
             "stats": stats, "written_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
 
 
