@@ -4,7 +4,8 @@ An engine runs ``work(unit, progress)`` for each unit and yields ``(unit, result
 finish; the caller writes each into the store (:mod:`sbeh_yield.batch.store`) at once, so an
 interrupted study loses only the units that were running. ``work`` is a module-level function
 (so that it pickles to the workers by reference), :func:`sbeh_yield.batch.run.run_unit` for a
-scenario run.
+scenario run. Within :meth:`session` every batch of work runs on the same workers (the units,
+then the assessment's tasks per bump), started once.
 
 - :class:`LocalEngine`: a ``ProcessPoolExecutor`` (spawn) over the machine's cores, numba
   threads per worker set so that workers x threads <= cores; one unit runs in process.
@@ -20,6 +21,7 @@ have the same package installed; results travel back to the caller, who writes t
 from __future__ import annotations
 
 import contextlib
+import functools
 import os
 import socket
 import sys
@@ -86,28 +88,39 @@ def _numba_threads_now() -> int:
 
 
 def _init_pool_worker(threads: int) -> None:
-    """Pool initializer: numba threads before numba starts its pool (and after, if it already has).
+    """Pool initializer: numba threads before numba starts its pool (and after, if it already has);
+    the worker exits without the interpreter's last garbage collections, as the program does
+    (:func:`sbeh_yield.cli.main.command_line`: its tables are written and sent by then, and
+    ``atexit`` work still runs), so that a pool's shutdown does not wait for them."""
+    import atexit
+    import gc
 
-    The pool's workers already fill the cores, so each unit parses its SUMO output in its own
-    process instead of starting a collector process beside it (that would oversubscribe).
-    """
     os.environ["NUMBA_NUM_THREADS"] = str(threads)
-    os.environ["SBEH_YIELD_COLLECTOR"] = "inline"
     _set_numba_threads(threads)
+    atexit.register(gc.freeze)
 
 
-def _pool_task(work: Callable, unit: Unit):
+def _kept(unit: Unit, result: tuple, keep: Callable | None) -> tuple:
+    """``result`` as it goes back to the caller: ``keep(unit, frames, stats)`` done here, then
+    only the stats travel (``(None, stats)``)."""
+    if keep is None:
+        return result
+    keep(unit, *result)
+    return None, result[1]
+
+
+def _pool_task(work: Callable, unit: Unit, keep: Callable | None = None):
     with _portable_errors():
-        return execute(work, unit)
+        return _kept(unit, execute(work, unit), keep)
 
 
-def _dask_task(unit: Unit, work: Callable, workers_per_host: dict[str, int]):
+def _dask_task(unit: Unit, work: Callable, workers_per_host: dict[str, int], keep: Callable | None = None):
     """A Dask task: threads = this host's cores over the workers the scheduler knows on it."""
     from distributed import get_worker
 
     addr = get_worker().address
     with _portable_errors():
-        return execute(work, unit, threads=numba_threads(workers_per_host.get(addr, cores())))
+        return _kept(unit, execute(work, unit, threads=numba_threads(workers_per_host.get(addr, cores()))), keep)
 
 
 @contextlib.contextmanager
@@ -136,6 +149,8 @@ class LocalEngine:
     """
 
     name = "local"
+    #: The workers see the caller's files (the store): results may be kept where they are made.
+    shares_files = True
 
     def __init__(self, workers: int | None = None, in_process: bool | None = None):
         self.workers, self.in_process = check_workers(workers), in_process
@@ -143,28 +158,34 @@ class LocalEngine:
     def size(self, n_units: int) -> int:
         return max(1, min(self.workers or cores(), n_units))
 
+    def runs_here(self, n_units: int) -> bool:
+        """Whether ``n_units`` units run in this process (one worker), not in a pool."""
+        return self.size(n_units) == 1 and self.in_process is not False
+
     def run(self, units: list[Unit], work: Callable, progress: Callable | None = None
             ) -> Iterator[tuple[Unit, tuple]]:
         """Yield ``(unit, work(unit))`` as units finish (one worker: in this process, in order)."""
-        n = self.size(len(units))
-        if n == 1 and self.in_process is not False:
-            for u in units:
-                report = None if progress is None else (lambda t, c, s=u.seed: progress(s, t, c))
-                yield u, execute(work, u, progress=report)
+        with self.session(len(units)) as run:
+            yield from run(units, work, progress)
+
+    @contextlib.contextmanager
+    def session(self, n_units: int):
+        """Yield ``run(items, work, progress=None, keep=None)``, which submits ``items`` at once
+        and returns an iterator of ``(item, work(item))`` as they finish; every call runs on the
+        same pool of :meth:`size` workers, or in this process, in order, when :meth:`runs_here`.
+        With ``keep``, ``keep(item, frames, stats)`` runs where the item ran and only ``(None,
+        stats)`` comes back."""
+        if self.runs_here(n_units):
+            yield _run_here
             return
         import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor, as_completed  # 0.03 s: only for a pool
+        from concurrent.futures import ProcessPoolExecutor  # 0.03 s: only for a pool
 
-        from sbeh_yield.traffic import prelaunch
-
-        prelaunch.discard("a pool runs the units")  # a SUMO started for this process would only take a core
-
+        n = self.size(n_units)
         pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"),
                                    initializer=_init_pool_worker, initargs=(numba_threads(n),))
         try:
-            futures = {pool.submit(_pool_task, work, u): u for u in units}
-            for fut in as_completed(futures):
-                yield futures[fut], fut.result()
+            yield functools.partial(_run_on_pool, pool)
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
 
@@ -174,9 +195,15 @@ class DaskEngine:
     for a ``LocalCluster`` of ``workers`` single-threaded worker processes on this machine."""
 
     name = "dask"
+    #: A cluster's workers may not see the caller's files: results come back to the caller.
+    shares_files = False
 
     def __init__(self, scheduler=None, workers: int | None = None):
         self.scheduler, self.workers = scheduler, check_workers(workers)
+
+    def runs_here(self, n_units: int) -> bool:
+        """Never: the cluster's workers run every unit."""
+        return False
 
     @contextlib.contextmanager
     def client(self):
@@ -205,10 +232,14 @@ class DaskEngine:
     def run(self, units: list[Unit], work: Callable, progress: Callable | None = None
             ) -> Iterator[tuple[Unit, tuple]]:
         """Yield ``(unit, work(unit))`` as the cluster finishes them."""
-        from distributed import as_completed as dask_completed
-
         if not units:
             return
+        with self.session(len(units)) as run:
+            yield from run(units, work, progress)
+
+    @contextlib.contextmanager
+    def session(self, n_units: int):
+        """Yield ``run(items, work, progress=None)`` as :meth:`LocalEngine.session`, on one client."""
         with self.client() as client:
             client.wait_for_workers(1, timeout=120)
             try:
@@ -219,15 +250,55 @@ class DaskEngine:
             for w in info.values():
                 per_host[w["host"]] = per_host.get(w["host"], 0) + 1
             workers_per_host = {addr: per_host[w["host"]] for addr, w in info.items()}
-            futures = client.map(_dask_task, units, work=work, workers_per_host=workers_per_host, pure=False)
-            by_key = {f.key: u for f, u in zip(futures, units)}
-            try:
-                for fut in dask_completed(futures):
-                    result = fut.result()
-                    yield by_key[fut.key], result
-                    fut.release()
-            finally:
-                client.cancel([f for f in futures if not f.done()])
+            yield functools.partial(_run_on_cluster, client, workers_per_host)
+
+
+def _run_here(items: list, work: Callable, progress: Callable | None = None,
+              keep: Callable | None = None) -> Iterator[tuple]:
+    """Each item in this process, in order (``progress(seed, sim_time_s, crossings)`` for units)."""
+    for u in items:
+        report = None if progress is None else (lambda t, c, s=u.seed: progress(s, t, c))
+        yield u, _kept(u, execute(work, u, progress=report), keep)
+
+
+def _run_on_pool(pool, items: list, work: Callable, progress: Callable | None = None,
+                 keep: Callable | None = None) -> Iterator[tuple]:
+    """Submit every item to ``pool`` now; an iterator of ``(item, result)`` as they finish."""
+    futures = {pool.submit(_pool_task, work, u, keep): u for u in items}
+    return _pool_results(futures)
+
+
+def _pool_results(futures: dict) -> Iterator[tuple]:
+    from concurrent.futures import as_completed
+
+    try:
+        for fut in as_completed(futures):
+            yield futures[fut], fut.result()
+    finally:
+        for fut in futures:
+            fut.cancel()
+
+
+def _run_on_cluster(client, workers_per_host: dict, items: list, work: Callable,
+                    progress: Callable | None = None, keep: Callable | None = None) -> Iterator[tuple]:
+    """Submit every item to the cluster now; an iterator of ``(item, result)`` as they finish."""
+    futures = client.map(_dask_task, items, work=work, workers_per_host=workers_per_host, keep=keep,
+                         pure=False) if items else []
+    return _cluster_results(client, futures, {f.key: u for f, u in zip(futures, items)})
+
+
+def _cluster_results(client, futures: list, by_key: dict) -> Iterator[tuple]:
+    from distributed import as_completed as dask_completed
+
+    if not futures:
+        return
+    try:
+        for fut in dask_completed(futures):
+            result = fut.result()
+            yield by_key[fut.key], result
+            fut.release()
+    finally:
+        client.cancel([f for f in futures if not f.done()])
 
 
 def make_engine(engine: str | object = "local", *, workers: int | None = None, scheduler=None):

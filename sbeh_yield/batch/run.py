@@ -2,8 +2,9 @@
 
 A run is a batch of units (:mod:`sbeh_yield.batch.units`), one per (seed, day type, design):
 :func:`run_unit` runs one (SUMO traffic of its day type, then :class:`sbeh_yield.chain.ModelChain`);
-:func:`run_scenario` plans the batch, runs the units missing from the store on an engine (a
-local process pool by default, Dask on a cluster), writes each unit's Parquet partition as it
+:func:`run_scenario` loads and checks the scenario once (every input, before any work), plans
+the batch, runs the units missing from the store on an engine (a local process pool by default,
+Dask on a cluster) with the loaded scenario, writes each unit's Parquet partition as it
 finishes, and combines the partitions into one :class:`sbeh_yield.results.RunResult` (with the
 summaries across seeds and the yearly budget). A unit's traffic tables are kept in the store
 (``<store>/traffic/<key>/``) as soon as SUMO is done, before the harvest: a unit that fails
@@ -12,6 +13,7 @@ after its simulation, and every other design of the same traffic, reuse them.
 
 from __future__ import annotations
 
+import contextlib
 import functools
 import json
 import os
@@ -28,20 +30,42 @@ from sbeh_yield import __version__
 from sbeh_yield.batch import accounting, engine as eng
 from sbeh_yield.batch.store import PARTS, UnitStore, pending
 from sbeh_yield.batch.units import Unit, plan_units, unit_inputs, unit_key
+from sbeh_yield.budgets import assessment as am
 from sbeh_yield.budgets import energy as budget
 from sbeh_yield.budgets.annual import annual_budget
 from sbeh_yield.chain import ModelChain, bump_designs, check_drive
 from sbeh_yield.errors import InputError
-from sbeh_yield.hashing import code_digest, file_digest, text_digest
+from sbeh_yield.hashing import code_digest, text_digest
 from sbeh_yield.inputs import daytypes
 from sbeh_yield.inputs.design import design_path
-from sbeh_yield.inputs.scenario import load_scenario
+from sbeh_yield.inputs.scenario import Scenario, load_scenario
 from sbeh_yield.inputs.validate import check_period, check_seed_count
 from sbeh_yield.output.parquet import write_parquet
 from sbeh_yield.results import RunResult
 
 #: The traffic tables a unit keeps in the store before its harvest.
 TRAFFIC_PARTS = ("crossings", "axles")
+#: Shortest period [s] worth a forked SUMO: beside it this process loads the harvest kernel
+#: (numba, 0.5-0.6 s on the 2-core VM) and parses the output; SUMO's time in a shorter period
+#: is mostly its network load, and such a period rarely has an axle to harvest (an empty one
+#: has none: the kernel would be loaded for nothing).
+FORK_MIN_PERIOD_S = 60.0
+
+
+def fork_sumo(runner, n_units: int, period_s: float, *, fork_safe: Callable[[], bool] | None = None) -> bool:
+    """The batch's one execution choice: whether its units' SUMO steps in a forked child while
+    the process running the unit loads the harvest kernel and parses SUMO's output.
+
+    Yes when the units run in this process (a pool's or a cluster's workers fill the cores
+    already), there is a second core, a fork is safe here
+    (``fork_safe()``, default :func:`sbeh_yield.traffic.driver.fork_is_safe`) and the period has
+    work to overlap (:data:`FORK_MIN_PERIOD_S`); else SUMO steps in the process that runs the unit.
+    """
+    from sbeh_yield.traffic.driver import fork_is_safe
+
+    runs_here = getattr(runner, "runs_here", lambda n: False)(n_units)
+    return (runs_here and eng.cores() >= 2 and period_s >= FORK_MIN_PERIOD_S
+            and (fork_safe or fork_is_safe)())
 
 
 def choose_seeds(scenario, n: int | None) -> tuple[int, ...]:
@@ -76,72 +100,49 @@ def traffic_key(unit: Unit, scenario, day_type) -> str:
     return unit_key(replace(unit, design=None, drive="traffic", key=""), scenario, day_type)
 
 
-def run_unit(unit, progress: Callable[[float, int], None] | None = None,
-             traffic_store: str | None = None) -> tuple[dict[str, pd.DataFrame], dict]:
+def run_unit(unit, progress: Callable[[float, int], None] | None = None, *, scenario: Scenario,
+             designs: dict, traffic_store: str | None = None, fork: bool = False
+             ) -> tuple[dict[str, pd.DataFrame], dict]:
     """One unit end to end: SUMO traffic of its day type, then the model chain.
 
     Parameters
     ----------
     unit : :class:`sbeh_yield.batch.units.Unit`
     progress : ``progress(sim_time_s, crossings_so_far)`` during the SUMO run.
+    scenario : the batch's scenario, loaded once by :func:`run_scenario`.
+    designs : ``{unit design choice: {bump_id: Design}}`` of the batch.
     traffic_store : folder where the unit's traffic tables are kept once SUMO is done (and
         found again); None: not kept.
+    fork : SUMO steps in a forked child while this process loads the harvest kernel
+        (:func:`fork_sumo`); else in this process.
 
     Returns
     -------
     frames : dict
-        ``crossings, axles, hourly, daily, classes, sizing, soc``; each carries ``seed`` and
-        ``day_type``; the budget and sizing tables also ``design`` (the bump's design name).
+        ``crossings, axles, hourly, daily, classes, sizing, soc, losses``; each carries ``seed``
+        and ``day_type``; the budget and sizing tables also ``design`` (the bump's design name);
+        ``losses`` is the unit's loss waterfall (:func:`sbeh_yield.budgets.assessment.unit_losses`).
     stats : dict
         ``crossings, axles, vehicles_inserted, teleports, traffic_wall_s``, ``traffic`` (the
         traffic layer's accounting, :attr:`TrafficResult.stats`) and ``sumo_log`` (SUMO's
         warnings and errors by kind, :meth:`sbeh_yield.traffic.driver.SumoLog.summary`).
     """
-    scenario = _scenario(unit.scenario_dir)
-    day_type = daytypes.load_day_types(scenario)[unit.day_type]
-    chain = ModelChain(bump_designs(scenario.bumps, unit.design), unit.drive,
-                       labels={"day_type": unit.day_type}, label_design=True)
-    crossings, axles, stats = _traffic(unit, scenario, day_type, progress, traffic_store,
-                                       while_waiting=chain.warm_up)
+    day_type = scenario.day_types[unit.day_type]
+    chain = ModelChain(designs[unit.design], unit.drive, labels={"day_type": unit.day_type}, label_design=True)
+    crossings, axles, stats = _traffic(unit, scenario, day_type, progress, traffic_store, fork,
+                                       chain.warm_up)
     cr = crossings.copy()
     cr.insert(0, "seed", unit.seed)
     cr.insert(1, "day_type", unit.day_type)
     frames = {"crossings": cr, **chain.run(axles, cr, begin_s=unit.begin_s, end_s=unit.end_s, seed=unit.seed)}
+    frames["losses"] = am.unit_losses(frames["axles"], frames["hourly"], chain.devices, chain.battery)
     return frames, {**stats, "crossings": len(cr), "axles": len(frames["axles"])}
 
 
-#: The scenario this process loaded last, by folder and the digests of the files that define it:
-#: a unit run in the process that planned it (or the next unit of a worker) does not read and
-#: check the scenario and its network again (0.1-0.3 s each on campus).
-_LOADED: dict = {}
-
-
-def _scenario_key(scenario_dir) -> tuple:
-    folder = Path(scenario_dir)
-    toml = folder / "scenario.toml" if folder.is_dir() else folder
-    loaded = _LOADED.get("scenario")
-    files = [toml] if loaded is None else [loaded.toml_path, loaded.bump_file, loaded.net_file,
-                                            *loaded.route_files, *loaded.additional_files,
-                                            *([loaded.sumo_config] if loaded.sumo_config else [])]
-    return (str(folder.resolve()), tuple(file_digest(f) for f in files))
-
-
-def _scenario(scenario_dir):
-    """:func:`load_scenario`, once per process while its files stay the same."""
-    loaded = _LOADED.get("scenario")
-    if loaded is not None and _LOADED.get("key") == _scenario_key(scenario_dir):
-        return loaded
-    scenario = load_scenario(scenario_dir)
-    _LOADED.clear()
-    _LOADED["scenario"] = scenario
-    _LOADED["key"] = _scenario_key(scenario_dir)
-    return scenario
-
-
-def _traffic(unit, scenario, day_type, progress, traffic_store, while_waiting=None
+def _traffic(unit, scenario, day_type, progress, traffic_store, fork: bool, while_waiting
              ) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """The unit's crossings and axles: from the traffic store, or SUMO (then kept there;
-    ``while_waiting``: see :func:`sbeh_yield.traffic.layer.run_traffic`)."""
+    ``fork``, ``while_waiting``: see :func:`sbeh_yield.traffic.layer.run_traffic`)."""
     from sbeh_yield.traffic.layer import run_traffic
 
     folder = None if traffic_store is None else Path(traffic_store) / "traffic" / traffic_key(unit, scenario, day_type)
@@ -152,7 +153,7 @@ def _traffic(unit, scenario, day_type, progress, traffic_store, while_waiting=No
     with tempfile.TemporaryDirectory(prefix="sbeh-unit-") as work:
         sc = daytypes.scenario_for(scenario, day_type, Path(work))
         traffic = run_traffic(sc, unit.seed, progress=progress, begin_s=unit.begin_s, end_s=unit.end_s,
-                              while_waiting=while_waiting)
+                              fork_sumo=fork, while_waiting=while_waiting)
     stats = {**{k: v for k, v in traffic.stats.items() if k not in ("crossings", "axles")},
              "vehicles_inserted": traffic.vehicles_inserted, "teleports": traffic.teleports,
              "traffic_wall_s": traffic.wall_s, "traffic": traffic.stats, "sumo_log": traffic.sumo_log.summary()}
@@ -180,17 +181,17 @@ def _keep_traffic(folder: Path, crossings: pd.DataFrame, axles: pd.DataFrame, st
         pass
 
 
-def combine(store: UnitStore, units: Sequence, day_types: dict) -> dict[str, pd.DataFrame]:
-    """The batch's tables from its store partitions (in batch order), with summaries and the year.
+def combine(store: UnitStore, units: Sequence, day_types: dict, read: dict | None = None) -> dict[str, pd.DataFrame]:
+    """The batch's tables from its store partitions (in batch order), with summaries and the year;
+    ``read``: parts already combined (:func:`combine_part`).
 
     Always read back from the partitions, so a batch gives the same tables whichever engine ran
     it and whether its units were run now or found in the store.
     """
-    out = {}
+    out = dict(read or {})
     for part in PARTS:
-        frames = [store.read(u.key, part) for u in units]
-        frames = [f for f in frames if len(f)] or frames[:1]
-        out[part] = pd.concat(frames, ignore_index=True)
+        if part not in out:
+            out[part] = combine_part(store, units, part)
     rows = []
     for (design, day_type), g in out["daily"].groupby(["design", "day_type"], sort=False):
         s = budget.seed_summary(g)
@@ -202,7 +203,14 @@ def combine(store: UnitStore, units: Sequence, day_types: dict) -> dict[str, pd.
     return out
 
 
-def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
+def combine_part(store: UnitStore, units: Sequence, part: str) -> pd.DataFrame:
+    """One table of the batch from its units' partitions, in batch order."""
+    frames = [store.read(u.key, part) for u in units]
+    frames = [f for f in frames if len(f)] or frames[:1]
+    return pd.concat(frames, ignore_index=True)
+
+
+def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = None,
                  design: str | Sequence[str] | None = None, drive: str = "mmr",
                  progress: Callable[[int, float, int], None] | None = None,
                  begin_s: float | None = None, end_s: float | None = None,
@@ -213,7 +221,7 @@ def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
 
     Parameters
     ----------
-    scenario_dir : folder with ``scenario.toml``.
+    scenario_dir : folder with ``scenario.toml`` (or a loaded :class:`~sbeh_yield.inputs.scenario.Scenario`).
     seeds : number of seeds to run (default: all the scenario lists).
     design : design name or path for every bump, or several (one batch each); default: each bump's own.
     drive : ``"mmr"`` or ``"rigid"``.
@@ -228,15 +236,17 @@ def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
     on_unit : ``on_unit(done, total, unit, stats)`` after each unit (``stats`` None if reused).
     """
     check_drive(drive)
-    scenario = _scenario(scenario_dir)
+    if seeds is not None:
+        check_seed_count(seeds)  # before anything is read or made
+    runner = eng.make_engine(engine, workers=workers, scheduler=scheduler)
+    scenario = scenario_dir if isinstance(scenario_dir, Scenario) else load_scenario(scenario_dir)
     seed_list = choose_seeds(scenario, seeds)
-    all_types = daytypes.load_day_types(scenario)
+    all_types = scenario.day_types
     chosen = daytypes.select(all_types, day_types)
     choices = _design_choices(design)
-    sets = {c: bump_designs(scenario.bumps, c) for c in choices}
+    sets = {c: bump_designs(scenario.bumps, c, scenario.designs) for c in choices}
     begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
                               scenario.end_s if end_s is None else end_s)
-    runner = eng.make_engine(engine, workers=workers, scheduler=scheduler)
     units = plan_units(scenario, chosen, seed_list, choices, drive, begin, end)
     with tempfile.TemporaryDirectory(prefix="sbeh-store-") as tmp:
         st = UnitStore(store if store is not None else tmp)
@@ -250,26 +260,28 @@ def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
                 if u.key not in todo_keys:
                     done += 1
                     on_unit(done, len(units), u, None)
-        work = functools.partial(run_unit, traffic_store=str(st.root.resolve()))
-        for unit, (frames, stats) in runner.run(todo, work, progress=progress):
-            if stats.get("code") != code_digest():  # the key promises this machine's code
-                raise InputError(f"worker {stats.get('host')} (pid {stats.get('pid')}) ran other sbeh-yield "
-                                 "sources than this process (install the same version on every worker; "
-                                 "do not edit the package during a run)", field=f"engine {getattr(runner, 'name', '?')}")
-            st.write(unit, frames, _manifest(unit, scenario, all_types[unit.day_type], stats, runner))
-            done += 1
-            if on_unit is not None:
-                on_unit(done, len(units), unit, stats)
-        tables = combine(st, units, all_types)
-        stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
-    from sbeh_yield.budgets.assessment import assess  # its kernel (sensitivity) loaded while SUMO ran
-
-    first = sets[choices[0]]
-    assessed, notes = assess(tables["axles"], tables["hourly"], tables["daily"], begin_s=begin, end_s=end,
-                             drive=drive, designs={d.name: d for s in sets.values() for d in s.values()},
-                             scenario=scenario,
-                             day_types={d.name: d for d in chosen} if set(tables["daily"]["day_type"]) else None)
+        work = functools.partial(run_unit, scenario=scenario, designs=sets, traffic_store=str(st.root.resolve()),
+                                 fork=fork_sumo(runner, len(todo), end - begin))
+        keep = functools.partial(_keep_unit, store=str(st.root.resolve()), scenario=scenario,
+                                 engine=getattr(runner, "name", type(runner).__name__), code=code_digest())
+        with _session(runner, len(todo)) as run_on:  # the units, then the assessment's tasks
+            # where the workers see the store, each writes its units' partitions (the tables
+            # need not travel, nor this process write them while the workers run)
+            for unit, (frames, stats) in run_on(todo, work, progress,
+                                                keep if getattr(runner, "shares_files", False) else None):
+                if frames is not None:
+                    keep(unit, frames, stats)
+                done += 1
+                if on_unit is not None:
+                    on_unit(done, len(units), unit, stats)
+            read = {p: combine_part(st, units, p) for p in ("axles", "daily")}
+            sensitivity = _submit_sensitivity(run_on, _task_workers(runner, len(todo)), read["axles"],
+                                              read["daily"], scenario, sets, drive)
+            tables = combine(st, units, all_types, read)  # while the workers re-harvest
+            stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
+            assessed, notes = _assess(sensitivity, tables, scenario, sets, chosen, begin, end, drive)
     tables.update(assessed)
+    first = sets[choices[0]]
     provenance = {
         "scenario": scenario.name, "scenario_dir": str(scenario.dir), "seeds": list(seed_list),
         "design": sorted({d.name for s in sets.values() for d in s.values()}), "drive": drive,
@@ -286,14 +298,78 @@ def run_scenario(scenario_dir: str | Path, *, seeds: int | None = None,
                      **{k: tables[k] for k in RunResult.REPORTS})
 
 
-def _manifest(unit, scenario, day_type, stats: dict, runner) -> dict:
+def _session(runner, n_units: int):
+    """The engine's :meth:`~sbeh_yield.batch.engine.LocalEngine.session` (an engine without one:
+    its ``run``, a pool per call)."""
+    session = getattr(runner, "session", None)
+    return session(n_units) if session is not None else contextlib.nullcontext(runner.run)
+
+
+def _keep_unit(unit, frames: dict, stats: dict, *, store: str, scenario, engine: str, code: str) -> None:
+    """A finished unit's partition into the store, where it ran or in this process; ``code``: the
+    digest of the caller's sources, which the unit's key promises."""
+    if stats.get("code") != code:
+        raise InputError(f"worker {stats.get('host')} (pid {stats.get('pid')}) ran other sbeh-yield "
+                         "sources than the process that planned the units (install the same version on every "
+                         "worker; do not edit the package during a run)", field=f"engine {engine}")
+    UnitStore(store).write(unit, frames, _manifest(unit, scenario, scenario.day_types[unit.day_type], stats, engine))
+
+
+def _designs(sets: dict) -> dict:
+    """``{design name: Design}`` of every design choice of a batch."""
+    return {d.name: d for s in sets.values() for d in s.values()}
+
+
+def _task_workers(runner, n_units: int) -> int:
+    """Workers a batch's session gives its tasks: 0 when they run in this process, else the
+    pool's size (a cluster: at least 2)."""
+    if getattr(runner, "runs_here", lambda n: False)(n_units):
+        return 0
+    return getattr(runner, "size", lambda n: 2)(n_units)
+
+
+def _submit_sensitivity(run_on, workers: int, axles: pd.DataFrame, daily: pd.DataFrame, scenario, sets: dict,
+                        drive: str):
+    """The sensitivity's re-harvest submitted to the batch's ``workers`` (``run_on``), a bump at a
+    time where there are several, a design at a time for one: its tasks and the iterator of their
+    results. None in this process (:func:`_assess` makes it in one call there: the kernel's threads
+    share a design's series better than a bump's)."""
+    if not workers:
+        return None
+    tasks = am.sensitivity_tasks(axles, daily, drive=drive, designs=_designs(sets), uncertainty=scenario.uncertainty,
+                                 per_bump=workers > 1)
+    return tasks, run_on(tasks, _bump_sensitivity)
+
+
+def _assess(sensitivity, tables: dict, scenario, sets: dict, chosen: list, begin_s: float, end_s: float,
+            drive: str) -> tuple[dict, list[str]]:
+    """The batch's assessment (:func:`sbeh_yield.budgets.assessment.assess`): the sensitivity from
+    the batch's workers (``sensitivity``: :func:`_submit_sensitivity`; None: made here), the loss
+    waterfall of its units (made with them), the rest here."""
+    if sensitivity is not None:
+        tasks, results = sensitivity
+        done = dict(results)
+        sensitivity = am.join_sensitivities(tasks, [done[t][0]["sensitivity"] for t in tasks])
+    designs = _designs(sets)
+    day_types = {d.name: d for d in chosen} if set(tables["daily"]["day_type"]) else None
+    return am.assess(tables["axles"], tables["hourly"], tables["daily"], begin_s=begin_s, end_s=end_s, drive=drive,
+                     designs=designs, uncertainty=scenario.uncertainty, traffic_factors=scenario.traffic_factors,
+                     hourly_profile=scenario.hourly_profile, day_types=day_types, sensitivity=sensitivity,
+                     losses=am.batch_losses(tables["losses"]))
+
+
+def _bump_sensitivity(task: am.SensitivityTask, progress=None) -> tuple[dict, dict]:
+    """An engine's work for a :class:`~sbeh_yield.budgets.assessment.SensitivityTask`."""
+    return {"sensitivity": am.bump_sensitivity(task)}, {}
+
+
+def _manifest(unit, scenario, day_type, stats: dict, engine: str) -> dict:
     """What a unit's store folder records besides its tables."""
     return {"key": unit.key, "unit": asdict(unit), "day_type": day_type.spec(),
             "inputs": unit_inputs(unit, scenario, day_type),
             "provenance": {"package": "sbeh-yield", "version": __version__, "scenario": scenario.name,
-                           "engine": getattr(runner, "name", type(runner).__name__),
-                           "code": code_digest()},
+                           "engine": engine, "code": code_digest()},
             "stats": stats, "written_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
 
 
-__all__ = ["run_scenario", "run_unit", "combine", "choose_seeds", "traffic_key", "RunResult"]
+__all__ = ["run_scenario", "run_unit", "combine", "combine_part", "choose_seeds", "traffic_key", "fork_sumo", "RunResult"]

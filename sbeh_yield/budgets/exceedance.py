@@ -38,7 +38,7 @@ figure docs/physics.md states); ``validation_pct`` is the default model's RMS lo
 public measurements (docs/validation.md), a normal factor of elasticity 1.
 
 Defaults and their sources are in ``data/uncertainty.toml``; a scenario overrides them with an
-``[uncertainty]`` table (:func:`uncertainty_for_scenario`).
+``[uncertainty]`` table (:func:`parse_uncertainty`, when the scenario loads: ``Scenario.uncertainty``).
 
 Mix elasticity: with heavy vehicles (``h``) scaled by ``1 + d`` and light ones (``l``) taking up
 the difference so that the count stays, ``dE/E = d (E_h - E_l N_h / N_l) / E``.
@@ -230,22 +230,17 @@ def load_uncertainty(path: str | Path | None = None) -> Uncertainty:
     return dataclasses.replace(u, samples=int(samples), seed=int(seed))
 
 
-def uncertainty_for_scenario(scenario, base: Uncertainty | None = None) -> Uncertainty:
-    """The scenario's ``[uncertainty]`` table (if any) over ``base`` (default: :func:`load_uncertainty`)."""
-    base = load_uncertainty() if base is None else base
-    table = scenario.raw.get("uncertainty")
-    if table is None:
-        return base
-    return parse_uncertainty(table, file=scenario.toml_path, base=base)
-
-
 # --- sensitivity by re-harvesting ------------------------------------------------------------
 
-def sample_vehicles(axles: pd.DataFrame, max_vehicles_per_bump: int | None, seed: int = 0) -> pd.DataFrame:
+def sample_vehicles(axles: pd.DataFrame, max_vehicles_per_bump: int | None, seed: int = 0,
+                    bump_rank: Mapping[str, int] | None = None) -> pd.DataFrame:
     """Every axle of at most ``max_vehicles_per_bump`` vehicles per bump (seeded, without replacement).
 
     A vehicle is a (``seed``, ``vehicle_id``) pair at a bump; all its axles are kept, so the
-    axle-to-axle interaction within a vehicle stays. None keeps every vehicle.
+    axle-to-axle interaction within a vehicle stays. None keeps every vehicle. Each bump's draw
+    is seeded by ``seed`` and the bump's rank among the bumps of ``axles`` (sorted), or among
+    those of the whole table the axles were taken from (``bump_rank``: bump -> rank), so that a
+    bump's sample is the same alone or with the others.
     """
     if max_vehicles_per_bump is None:
         return axles
@@ -254,7 +249,7 @@ def sample_vehicles(axles: pd.DataFrame, max_vehicles_per_bump: int | None, seed
     for i, (bump, g) in enumerate(axles.groupby("bump_id", sort=True)):
         vehicles = g[keys].drop_duplicates()
         if len(vehicles) > max_vehicles_per_bump:
-            rng = np.random.default_rng([int(seed), i])
+            rng = np.random.default_rng([int(seed), i if bump_rank is None else int(bump_rank[bump])])
             vehicles = vehicles.iloc[np.sort(rng.choice(len(vehicles), max_vehicles_per_bump,
                                                         replace=False))]
         keep.append(g.merge(vehicles, on=keys, how="inner"))
@@ -273,7 +268,8 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
                 drive: str = "mmr", parameters: Iterable[str] | None = None,
                 rel_step: float | Mapping[str, float] = 0.05,
                 max_vehicles_per_bump: int | None = 100, seed: int = 0,
-                model_form: Mapping[str, object] | None = None) -> pd.DataFrame:
+                model_form: Mapping[str, object] | None = None,
+                bump_rank: Mapping[str, int] | None = None) -> pd.DataFrame:
     """Elasticity of each bump's daily energy to design parameters, speed and axle loads.
 
     Each parameter is scaled by ``1 + h`` and ``1 - h`` and the sampled axles are re-harvested
@@ -308,6 +304,9 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
         The model-form switches of :class:`Uncertainty` set to ``"alternative"``: each adds a
         variant harvested with the alternative model (rows of kind ``model_form``, the relative
         change ``E_alt / E - 1`` as their elasticity at a step of 1).
+    bump_rank : mapping bump -> int, optional
+        The bumps' ranks in the table ``axles`` were taken from (:func:`sample_vehicles`): one
+        bump's rows give the rows the whole table gives for it.
 
     Returns
     -------
@@ -330,7 +329,7 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
     if "design" not in base.columns:
         base["design"] = next(iter(by_name))
     base["design"] = base["design"].astype(str)
-    sample = sample_vehicles(base, max_vehicles_per_bump, seed)
+    sample = sample_vehicles(base, max_vehicles_per_bump, seed, bump_rank)
     keys = [c for c in ("seed", "bump_id", "lane_index") if c in sample.columns]
     cols = list(dict.fromkeys(keys + ["vehicle_id", "time_s", "speed_mps", "axle_load_kg",
                                       "axle_model", "design"]))
@@ -745,22 +744,35 @@ def _normal_cdf(z: np.ndarray) -> np.ndarray:
 def assess(axles: pd.DataFrame, daily: pd.DataFrame, uncertainty: Uncertainty, *,
            designs: Design | Mapping[str, Design] | None = None, drive: str = "mmr",
            day_types: Mapping | None = None, energy: str = "energy_delivered_wh",
-           max_vehicles_per_bump: int | None = 100) -> dict[str, pd.DataFrame]:
+           max_vehicles_per_bump: int | None = 100, sens: pd.DataFrame | None = None) -> dict[str, pd.DataFrame]:
     """Sensitivity, uncertainty budget and exceedance in one call: ``{"sensitivity", "uncertainty", "exceedance"}``.
 
-    Only the design parameters that ``uncertainty.model_pct`` names are re-harvested, each (and
-    speed and axle load) at +-1 sigma of its uncertainty, clipped to [:data:`MIN_STEP`,
-    :data:`MAX_STEP`]. Parameters as :func:`sensitivity` and :func:`exceedance`.
+    The sensitivity is :func:`uncertainty_sensitivity` (or ``sens``, made by it elsewhere, e.g. a
+    bump at a time). Parameters as :func:`sensitivity` and :func:`exceedance`.
     """
+    if sens is None:
+        sens = uncertainty_sensitivity(axles, uncertainty, designs=designs, drive=drive,
+                                       max_vehicles_per_bump=max_vehicles_per_bump)
+    budget = uncertainty_budget(daily, sens, uncertainty, day_types=day_types, energy=energy)
+    return {"sensitivity": sens, "uncertainty": budget,
+            "exceedance": exceedance(daily, budget, uncertainty, day_types=day_types, energy=energy)}
+
+
+def uncertainty_sensitivity(axles: pd.DataFrame, uncertainty: Uncertainty, *,
+                            designs: Design | Mapping[str, Design] | None = None, drive: str = "mmr",
+                            max_vehicles_per_bump: int | None = 100,
+                            bump_rank: Mapping[str, int] | None = None) -> pd.DataFrame:
+    """:func:`sensitivity` as the uncertainty budget needs it: only the design parameters that
+    ``uncertainty.model_pct`` names are re-harvested, each (and speed and axle load) at +-1 sigma
+    of its uncertainty, clipped to [:data:`MIN_STEP`, :data:`MAX_STEP`]; the sample seeded by
+    ``uncertainty.seed``."""
     u = uncertainty
     steps = {p: v for p, v in u.model_pct.items()}   # the model-form alternatives are re-harvested as they are
     steps.update(speed_mps=u.speed_pct, axle_load_kg=u.vehicle_mass_pct)
     steps = {p: min(max(v / 100.0, MIN_STEP), MAX_STEP) for p, v in steps.items()}
-    sens = sensitivity(axles, designs, drive=drive, parameters=sorted(u.model_pct), rel_step=steps,
-                       max_vehicles_per_bump=max_vehicles_per_bump, seed=u.seed, model_form=u.model_form)
-    budget = uncertainty_budget(daily, sens, uncertainty, day_types=day_types, energy=energy)
-    return {"sensitivity": sens, "uncertainty": budget,
-            "exceedance": exceedance(daily, budget, uncertainty, day_types=day_types, energy=energy)}
+    return sensitivity(axles, designs, drive=drive, parameters=sorted(u.model_pct), rel_step=steps,
+                       max_vehicles_per_bump=max_vehicles_per_bump, seed=u.seed, model_form=u.model_form,
+                       bump_rank=bump_rank)
 
 
 def units(energy: str = "energy_delivered_wh") -> dict[str, str]:
