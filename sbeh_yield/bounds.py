@@ -130,6 +130,7 @@ BOUNDS: dict[str, Bound] = {b.key: b for b in (
     _B("site.candidates", 1.0, 20000.0, "1", "each candidate is a detector on each of its lanes in one SUMO run: on campus, 07-08 h, 282 candidates gave 10,147 crossings (36 a candidate-hour) and 1,348 gave 48,575 (measured 2026-12-23); a crossing and its axles are ~0.7 kB in memory, so 20,000 candidates of such traffic over a day are ~7 million crossings, ~5 GB"),
     # --- counts files ------------------------------------------------------------------------
     _B("counts.vehicles_per_hour", 0.0, 3600.0, "veh/h", "one cover is one lane: HCM 7th ed. base capacity 2,400 pc/h/ln (freeway), 1,900 pc/h/ln saturation flow at signals; 3,600 veh/h is one vehicle a second, more than any lane carries", warn_high=2400.0),
+    _B("window.vehicles_per_lane_per_day", 0.0, 57600.0, "veh/d", "a simulated window expanded to a day by the hourly profile, per lane of the bump: HCM 7th ed. base capacity 2,400 pc/h/ln held for 24 h is 57,600; the busiest motorway lanes carry about 25,000 a day (BASt/FHWA counts: AADT 150,000-200,000 on 2 x 4 lanes)", warn_high=25000.0),
     _B("counts.speed_kmh", 0.5, 200.0, "km/h", "spot speeds: walking pace to above any posted limit (130 km/h EU motorways); 200 km/h is a recording error", warn_high=140.0),
     _B("counts.speed_sd_kmh", 0.0, 60.0, "km/h", "spot-speed standard deviations are 5-15 km/h (ITE Manual of Transportation Engineering Studies)", warn_high=30.0),
     # --- results -----------------------------------------------------------------------------

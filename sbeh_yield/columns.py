@@ -10,7 +10,8 @@ its name in the table's list, plus the code that computes it.
 
 Units are SI as written in the column name: ``s, m, m/s, kg, J, W, Wh, N``; ``1`` is a count or
 a dimensionless ratio; ``Wh/d`` per day, ``Wh/a`` per year. Columns without a unit (ids,
-labels, flags) have ``unit`` None.
+labels, flags) have ``unit`` None. A ``*_local`` column is a tz-aware timestamp (dtype
+``datetime``, unit :data:`LOCAL_TIME`) of the run's clock (:mod:`sbeh_yield.inputs.clock`).
 """
 
 from __future__ import annotations
@@ -20,7 +21,9 @@ from typing import Iterable
 
 from sbeh_yield.errors import InputError
 
-DTYPES = ("int64", "float64", "string", "bool")
+DTYPES = ("int64", "float64", "string", "bool", "datetime")
+#: The unit of a timestamp column: a tz-aware wall-clock time (the Parquet type carries the zone).
+LOCAL_TIME = "datetime[tz]"
 
 
 @dataclass(frozen=True)
@@ -88,6 +91,7 @@ _var("day_types", "string", None, "day types the row sums over, comma-separated"
 
 # --- traffic -----------------------------------------------------------------------------------
 _var("time_s", "float64", "s", "simulation-clock time the axle (or the vehicle's front axle) reaches the bump")
+_var("time_local", "datetime", LOCAL_TIME, "wall-clock time of time_s in the clock's time zone (the day type's date)")
 _var("speed_mps", "float64", "m/s", "speed over the bump at that time")
 _var("length_m", "float64", "m", "vehicle length (SUMO vType length)")
 _var("mass_kg", "float64", "kg", "vehicle mass used for the axle loads (drawn per vehicle, or the vType's)")
@@ -126,6 +130,8 @@ _var("active_end_generator_speed_mps", "float64", "m/s", "generator rack speed a
 
 # --- budgets -------------------------------------------------------------------------------------
 _var("hour_start_s", "float64", "s", "simulation-clock start of the hour")
+_var("hour_start_local", "datetime", LOCAL_TIME, "wall-clock start of the hour in the clock's time zone")
+_var("day_start_local", "datetime", LOCAL_TIME, "wall-clock time of the day's simulation-clock start (day x 86400 s)")
 _var("duration_s", "float64", "s", "part of the hour (day) inside the simulated window")
 _var("energy_wh", "float64", "Wh", "electrical energy at the generator")
 _var("energy_load_wh", "float64", "Wh", "electrical energy the converter takes (after the winding, within its ratings)")
@@ -253,6 +259,9 @@ EXCEEDANCE_LEVELS = (50, 75, 90, 99)
 _var("window_begin_s", "float64", "s", "start of the simulated window on the simulation clock")
 _var("window_end_s", "float64", "s", "end of the simulated window")
 _var("window_duration_s", "float64", "s", "length of the simulated window")
+_var("window_begin_local", "datetime", LOCAL_TIME, "wall-clock start of the simulated window")
+_var("window_end_local", "datetime", LOCAL_TIME, "wall-clock end of the simulated window")
+_var("expanded", "bool", None, "the window was expanded to a day by the profile at its clock hours (False: it has no clock)")
 _var("profile", "string", None, "hourly traffic profile the window was expanded to a day with (data/hourly_profiles.toml)")
 _var("window_share_of_day", "float64", "1", "the window's share of a day's traffic by the profile")
 _var("expansion_factor", "float64", "1", "1 / window_share_of_day: the day estimate over the window's value")
@@ -351,23 +360,23 @@ _CLIPPED_WH = ("clipped_speed_wh", "clipped_voltage_wh", "clipped_cutin_wh", "cl
 TABLES: dict[str, Table] = {t.name: t for t in (
     Table("crossings", "one vehicle crossing one bump lane",
           ("seed", "day_type", "bump_id", "lane_index", "vehicle_id", "vtype_id", "vclass", "class_key", "day",
-           "hour", "time_s", "road_speed_mps", "speed_mps", "length_m", "mass_kg", "axle_count", "vtype_mass_kg",
+           "hour", "time_s", "time_local", "road_speed_mps", "speed_mps", "length_m", "mass_kg", "axle_count", "vtype_mass_kg",
            "front_bumper_time_s", "front_bumper_speed_mps", "crossing_index")),
     Table("axles", "one axle crossing one bump lane, with its harvest",
           ("seed", "day_type", "bump_id", "lane_index", "vehicle_id", "class_key", "axle_index", "offset_m", "time_s",
-           "speed_mps", "axle_load_kg", "axle_model", "crossing_index", "design", "energy_j", "bus_energy_j",
+           "time_local", "speed_mps", "axle_load_kg", "axle_model", "crossing_index", "design", "energy_j", "bus_energy_j",
            "energy_load_j", "peak_power_w", "peak_generator_speed_mps", "tire_work_j", "mechanical_loss_j",
            "impact_loss_j", "stored_start_j", "stored_end_j", "bottomed_out", "body_peak_accel_mps2", "active_time_s",
            "end_generator_speed_mps", "active_end_generator_speed_mps", "chopper_energy_j", "clipped_energy_j",
            "clipped_speed_j", "clipped_voltage_j", "clipped_cutin_j", "clipped_current_j", "clipped_power_j",
            "over_rating")),
     Table("hourly", "one hour of one bump in one run",
-          (*_RUN_KEYS, "day", "hour", "hour_start_s", "duration_s", "energy_wh", "energy_load_wh",
+          (*_RUN_KEYS, "day", "hour", "hour_start_s", "hour_start_local", "duration_s", "energy_wh", "energy_load_wh",
            "energy_delivered_wh", "clipped_energy_wh", *_CLIPPED_WH, "vehicles", "axles", "mean_power_w",
            "mean_delivered_power_w")),
     Table("daily", "one day of one bump in one run",
-          (*_RUN_KEYS, "day", "duration_s", "energy_wh", "energy_load_wh", "energy_delivered_wh", "clipped_energy_wh",
-           *_CLIPPED_WH, "vehicles", "axles",
+          (*_RUN_KEYS, "day", "day_start_local", "duration_s", "energy_wh", "energy_load_wh", "energy_delivered_wh",
+           "clipped_energy_wh", *_CLIPPED_WH, "vehicles", "axles",
            "mean_power_w", "mean_delivered_power_w")),
     Table("classes", "one vehicle class at one bump on one day",
           (*_RUN_KEYS, "day", "class_key", "vehicles", "axles", "energy_wh", "energy_load_wh", "energy_delivered_wh",
@@ -384,11 +393,18 @@ TABLES: dict[str, Table] = {t.name: t for t in (
     Table("annual", "one bump (per design) over the year the day types make",
           ("design", "bump_id", "seeds", "day_types", "days_per_year", *ANNUAL_STATS)),
     Table("window", "one seed and bump: the simulated window and its expansion to a day by a stated profile",
-          ("seed", "day_type", "design", "bump_id", "window_begin_s", "window_end_s", "window_duration_s", "profile",
+          ("seed", "day_type", "design", "bump_id", "window_begin_s", "window_begin_local", "window_end_s",
+           "window_end_local", "window_duration_s", "profile",
            "window_share_of_day", "expansion_factor", "window_energy_wh", "window_energy_wh_per_hour",
            "energy_wh_per_day_estimate", "window_energy_load_wh", "window_energy_load_wh_per_hour",
            "energy_load_wh_per_day_estimate", "window_energy_delivered_wh", "window_energy_delivered_wh_per_hour",
-           "energy_delivered_wh_per_day_estimate", "window_vehicles", "vehicles_per_day_estimate")),
+           "energy_delivered_wh_per_day_estimate", "window_vehicles", "vehicles_per_day_estimate", "expanded")),
+    Table("year_hourly", "one hour of the clock's year (standard time) at one bump: its day type's mean simulated day",
+          ("design", "bump_id", "time_local", "day_type", "energy_wh", "energy_delivered_wh", "vehicles_mean"),
+          overrides=(("time_local", LOCAL_TIME, "start of the hour in the zone's standard time (fixed UTC offset)"),
+                     ("energy_wh", "Wh", "generator energy in the hour, mean over seeds"),
+                     ("energy_delivered_wh", "Wh", "delivered energy in the hour, mean over seeds"),
+                     ("vehicles_mean", "1", "vehicles in the hour, mean over seeds"))),
     Table("exceedance", "one bump (per design): P50/P75/P90/P99 of daily and yearly delivered energy",
           ("design", "bump_id", "days_per_year", "energy_delivered_wh_per_day_mean",
            *(f"energy_delivered_wh_per_day_p{p}" for p in EXCEEDANCE_LEVELS), "uncertainty_day_pct",
@@ -458,7 +474,7 @@ TABLES: dict[str, Table] = {t.name: t for t in (
 
 #: The reports of ``sbeh-yield run`` in the order they are written.
 ASSESSMENT_REPORTS = ("window", "exceedance", "uncertainty", "sensitivity", "month_hour", "lifetime", "losses")
-RUN_REPORTS = ("crossings", "axles", "hourly", "daily", "classes", "summary", "sizing", "soc", "annual",
+RUN_REPORTS = ("crossings", "axles", "hourly", "daily", "classes", "summary", "sizing", "soc", "annual", "year_hourly",
                *ASSESSMENT_REPORTS)
 #: The reports of ``sbeh-yield counts``.
 COUNTS_REPORTS = ("crossings", "axles", "hourly", "daily", "classes", "summary", "sizing", "soc", *ASSESSMENT_REPORTS)

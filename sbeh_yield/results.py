@@ -69,6 +69,11 @@ class RunResult(Result):
     designs: dict
     #: Yearly budget per design and bump over the day types run (:func:`sbeh_yield.budgets.annual.annual_budget`).
     annual: pd.DataFrame = field(default_factory=pd.DataFrame)
+    #: The clock's year hour by hour per bump (:func:`sbeh_yield.budgets.calendar_year.year_hours`;
+    #: empty where the day types' days a year are not the calendar's).
+    year_hourly: pd.DataFrame = field(default_factory=pd.DataFrame)
+    #: The run's clock (:class:`sbeh_yield.inputs.clock.Clock`; None: a window without one).
+    clock: object = None
     #: Every day type of the scenario, and the names of those this run covers.
     day_types: dict = field(default_factory=dict)
     day_types_run: tuple[str, ...] = ()

@@ -38,7 +38,8 @@ from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import code_digest, text_digest
 from sbeh_yield.inputs import daytypes
 from sbeh_yield.inputs.design import design_path
-from sbeh_yield.inputs.scenario import Scenario, load_scenario
+from sbeh_yield.inputs.clock import override
+from sbeh_yield.inputs.scenario import Scenario, load_scenario, with_clock
 from sbeh_yield.inputs.validate import check_period, check_seed_count
 from sbeh_yield.output.parquet import write_parquet
 from sbeh_yield.results import RunResult
@@ -216,7 +217,8 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
                  begin_s: float | None = None, end_s: float | None = None,
                  day_types: str | Sequence[str] | None = None, engine="local",
                  workers: int | None = None, scheduler=None, store: str | Path | None = None,
-                 on_unit: Callable[[int, int, object, dict | None], None] | None = None) -> RunResult:
+                 on_unit: Callable[[int, int, object, dict | None], None] | None = None,
+                 start=None, timezone: str | None = None, country: str | None = None) -> RunResult:
     """Run a scenario end to end as a batch of units.
 
     Parameters
@@ -234,12 +236,15 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
     store : folder of the unit partitions; units found complete there are not run again.
         None: a temporary folder, removed afterwards.
     on_unit : ``on_unit(done, total, unit, stats)`` after each unit (``stats`` None if reused).
+    start, timezone, country : override the scenario's ``[clock]`` (:func:`sbeh_yield.inputs.clock.override`):
+        the ISO 8601 local time of simulation time 0, its IANA time zone, the public holidays' country.
     """
     check_drive(drive)
     if seeds is not None:
         check_seed_count(seeds)  # before anything is read or made
     runner = eng.make_engine(engine, workers=workers, scheduler=scheduler)
     scenario = scenario_dir if isinstance(scenario_dir, Scenario) else load_scenario(scenario_dir)
+    scenario = with_clock(scenario, override(scenario.clock, start, timezone, country))
     seed_list = choose_seeds(scenario, seeds)
     all_types = scenario.day_types
     chosen = daytypes.select(all_types, day_types)
@@ -281,6 +286,9 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
             stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
             assessed, notes = _assess(sensitivity, tables, scenario, sets, chosen, begin, end, drive)
     tables.update(assessed)
+    clock = scenario.run_clock()
+    tables, clock_notes = on_calendar(tables, scenario, clock, chosen, begin, end)
+    notes = clock_notes + notes
     first = sets[choices[0]]
     provenance = {
         "scenario": scenario.name, "scenario_dir": str(scenario.dir), "seeds": list(seed_list),
@@ -289,13 +297,48 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
         "days_per_year": {d.name: d.days_per_year for d in chosen},
         "config_hash": text_digest("".join(u.key for u in units)),
         "unit_keys": [u.key for u in units], "assessment_notes": notes,
+        "clock": None if clock is None else clock.to_dict(),
         "traffic": accounting.summarize(units, stats_of),
     }
     return RunResult(scenario=scenario, seeds=seed_list, drive=drive, designs=first, provenance=provenance,
                      day_types=all_types, day_types_run=tuple(d.name for d in chosen), units=units,
                      ran=[u.key for u in todo], reused=reused, design_choices=sets,
-                     sumo_log=accounting.sumo_log_text(units, stats_of),
-                     **{k: tables[k] for k in RunResult.REPORTS})
+                     sumo_log=accounting.sumo_log_text(units, stats_of), clock=clock,
+                     **{k: tables.get(k, pd.DataFrame()) for k in RunResult.REPORTS})
+
+
+def on_calendar(tables: dict, scenario, clock, chosen: list, begin_s: float, end_s: float) -> tuple[dict, list[str]]:
+    """The batch's tables on the calendar: timestamps beside the simulation clock and the year's
+    hourly series (:mod:`sbeh_yield.budgets.calendar_year`), with notes on the clock and on what
+    could not be laid on it."""
+    from sbeh_yield.budgets import calendar_year as cy
+    from sbeh_yield.inputs import calendar
+    from sbeh_yield.inputs.clock import HOW_TO_STATE, whole_hours
+
+    if clock is None:  # a window's own note (the assessment's) says how to state it
+        return tables, ([] if not am.is_whole_days(begin_s, end_s) else
+                        [f"The simulation clock's start is not stated: the tables have no wall-clock times and the "
+                         f"hours of the day are the simulation clock's; {HOW_TO_STATE}."])
+    cal = calendar.calendar_of(clock, scenario.day_types)
+    names = [d.name for d in chosen]
+    clocks = cy.day_type_clocks(clock, cal, names)
+    out = cy.add_timestamps(tables, clocks)
+    placed = ", ".join(f"{n} on {c.start.date().isoformat()} ({c.start.day_name()})" for n, c in clocks.items())
+    notes = [f"Clock: {clock.describe()}; {placed}; calendar {calendar.describe(cal)}."]
+    ran = {n: scenario.day_types[n] for n in names}
+    why = None
+    if not am.is_whole_days(begin_s, end_s):
+        why = "it needs whole simulated days"
+    elif not whole_hours(clock):
+        why = "the clock does not start on a full hour"
+    elif calendar.disagreements(ran, cal):
+        why = (f"the day types' days a year are not the calendar's ({'; '.join(calendar.disagreements(ran, cal))}): "
+               "leave days_per_year out (with a stated [clock]) or make them agree")
+    if why is None:
+        out["year_hourly"] = cy.year_hours(out["hourly"], clock, cal)
+    else:
+        notes.append(f"The year's hourly series (year_hourly.parquet/.csv) was not written: {why}.")
+    return out, notes
 
 
 def _session(runner, n_units: int):
@@ -352,10 +395,13 @@ def _assess(sensitivity, tables: dict, scenario, sets: dict, chosen: list, begin
         sensitivity = am.join_sensitivities(tasks, [done[t][0]["sensitivity"] for t in tasks])
     designs = _designs(sets)
     day_types = {d.name: d for d in chosen} if set(tables["daily"]["day_type"]) else None
+    clock = scenario.run_clock()
+    lanes = {str(b): len(l) for b, l in zip(scenario.bumps["bump_id"], scenario.bumps["lane_indexes"])}
     return am.assess(tables["axles"], tables["hourly"], tables["daily"], begin_s=begin_s, end_s=end_s, drive=drive,
                      designs=designs, uncertainty=scenario.uncertainty, traffic_factors=scenario.traffic_factors,
                      hourly_profile=scenario.hourly_profile, day_types=day_types, sensitivity=sensitivity,
-                     losses=am.batch_losses(tables["losses"]))
+                     losses=am.batch_losses(tables["losses"]), clock_offset_s=None if clock is None else clock.offset_s,
+                     lanes=lanes, scenario_file=scenario.toml_path)
 
 
 def _bump_sensitivity(task: am.SensitivityTask, progress=None) -> tuple[dict, dict]:

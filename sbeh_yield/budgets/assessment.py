@@ -42,7 +42,8 @@ def assess(axles: pd.DataFrame, hourly: pd.DataFrame, daily: pd.DataFrame, *, be
            drive: str, designs: dict | None = None, uncertainty: ex.Uncertainty | None = None,
            traffic_factors: se.TrafficFactors | None = None, hourly_profile: pr.HourlyProfile | None = None,
            day_types: dict | None = None, devices=None, battery=None, sensitivity: dict | None = None,
-           losses: pd.DataFrame | None = None) -> tuple[dict[str, pd.DataFrame], list[str]]:
+           losses: pd.DataFrame | None = None, clock_offset_s: float | None = 0.0, lanes: dict | None = None,
+           scenario_file=None) -> tuple[dict[str, pd.DataFrame], list[str]]:
     """All assessment tables of a batch (see :data:`TABLES`) and notes on what they assume.
 
     Parameters
@@ -58,6 +59,11 @@ def assess(axles: pd.DataFrame, hourly: pd.DataFrame, daily: pd.DataFrame, *, be
     sensitivity : ``{design name: sensitivity table}`` made elsewhere (:func:`join_sensitivities`);
         a design it lacks is re-harvested here.
     losses : the ``losses`` table made elsewhere (:func:`batch_losses`); None: made here.
+    clock_offset_s : wall-clock time of simulation time 0 after local midnight [s]
+        (:attr:`sbeh_yield.inputs.clock.Clock.offset_s`; 0: the simulation clock is the day's). None:
+        the run has no clock, and a window shorter than a day is reported as simulated, not expanded.
+    lanes : ``{bump_id: lanes}`` for the plausibility of an expanded day (default 1 lane each).
+    scenario_file : named in the one-line refusal of an implausible expanded day.
     """
     from sbeh_yield.budgets.sizing import load_devices
 
@@ -79,7 +85,8 @@ def assess(axles: pd.DataFrame, hourly: pd.DataFrame, daily: pd.DataFrame, *, be
         pick = (lambda df: df[df["design"] == design]) if design is not None else (lambda df: df)
         tables = _one_design(pick(axles), pick(hourly), pick(daily), begin_s, end_s, drive, designs, profile,
                              day_types, uncertainty, factors, devices, battery, notes,
-                             (sensitivity or {}).get(design), losses is None)
+                             (sensitivity or {}).get(design), losses is None,
+                             _Clock(clock_offset_s, lanes or {}, scenario_file))
         for name, df in tables.items():
             if design is not None and "design" not in df.columns and len(df):
                 df.insert(0, "design", design)
@@ -95,20 +102,51 @@ def has_yield(axles: pd.DataFrame, daily: pd.DataFrame) -> bool:
     return bool(len(axles)) and (daily["vehicles"].sum() if "vehicles" in daily.columns else 0) > 0
 
 
+@dataclass(frozen=True)
+class _Clock:
+    """What the assessment needs of the run's clock: its offset (None: no clock), the bumps' lanes
+    and the file a refusal names."""
+
+    offset_s: float | None
+    lanes: dict
+    file: object = None
+
+
+def _hhmm(seconds: float) -> str:
+    s = int(round(seconds)) % 86400
+    return f"{s // 3600:02d}:{s % 3600 // 60:02d}"
+
+
 def _one_design(axles, hourly, daily, begin_s, end_s, drive, designs, profile, day_types, uncertainty, factors,
-                devices, battery, notes, sens=None, with_losses=True) -> dict[str, pd.DataFrame]:
+                devices, battery, notes, sens=None, with_losses=True, clock: _Clock = _Clock(0.0, {})
+                ) -> dict[str, pd.DataFrame]:
+    from sbeh_yield.inputs.clock import HOW_TO_STATE
+
     out: dict[str, pd.DataFrame] = {}
     if is_whole_days(begin_s, end_s):
-        day_table, hour_table = daily, hourly
+        day_table, hour_table = daily, _local_hours(hourly, clock.offset_s or 0.0)
         out["window"] = pd.DataFrame()
+    elif clock.offset_s is None:
+        out["window"] = pr.window_as_simulated(hourly, begin_s, end_s)
+        notes.append(f"The simulated window {begin_s / 3600:g}-{end_s / 3600:g} h of the simulation clock has no "
+                     "clock: it is reported as simulated (window.parquet), not expanded to a day, and there is no "
+                     f"exceedance, month-by-hour table or lifetime; {HOW_TO_STATE}, to expand it by the hourly profile "
+                     f"'{profile.name}' at its real hours.")
+        for name in ("exceedance", "uncertainty", "sensitivity", "month_hour", "lifetime"):
+            out[name] = pd.DataFrame()
+        if with_losses:
+            out["losses"] = _losses(axles, hourly, devices, battery)
+        return out
     else:
-        expanded = pr.expand_window(hourly, begin_s, end_s, profile)
+        expanded = pr.expand_window(hourly, begin_s, end_s, profile, clock.offset_s)
+        hours = f"{_hhmm(clock.offset_s + begin_s)}-{_hhmm(clock.offset_s + end_s)}"
+        pr.check_expanded_day(expanded, clock.lanes, profile, file=clock.file, window=hours)
         out["window"] = expanded
         day_table, hour_table = pr.daily_from_window(expanded), pr.hourly_from_window(expanded, profile)
         share = float(expanded["window_share_of_day"].iloc[0]) if len(expanded) else math.nan
-        notes.append(f"The simulated window {begin_s / 3600:g}-{end_s / 3600:g} h is {share:.1%} of a day by the "
-                     f"hourly profile '{profile.name}'; days and years are that window expanded by the profile "
-                     "(window.parquet), not simulated.")
+        notes.append(f"The simulated window {hours} ({begin_s / 3600:g}-{end_s / 3600:g} h of the simulation clock) "
+                     f"is {share:.1%} of a day by the hourly profile '{profile.name}'; days and years are that window "
+                     "expanded by the profile (window.parquet), not simulated.")
     present = set(day_table["day_type"]) if "day_type" in day_table.columns else set()
     weights = None
     if day_types:
@@ -126,6 +164,13 @@ def _one_design(axles, hourly, daily, begin_s, end_s, drive, designs, profile, d
     if with_losses:
         out["losses"] = _losses(axles, hourly, devices, battery)
     return out
+
+
+def _local_hours(hourly: pd.DataFrame, offset_s: float) -> pd.DataFrame:
+    """The hourly table with ``hour`` the wall clock's (the simulation clock's shifted by ``offset_s``)."""
+    if not offset_s or "hour_start_s" not in hourly.columns:
+        return hourly
+    return hourly.assign(hour=((hourly["hour_start_s"].to_numpy(dtype=float) + offset_s) // 3600.0 % 24).astype("int64"))
 
 
 def _losses(axles: pd.DataFrame, hourly: pd.DataFrame, devices, battery) -> pd.DataFrame:

@@ -25,6 +25,16 @@ def register(sub) -> None:
     p.add_argument("--drive", choices=DRIVES, default="mmr")
     p.add_argument("--begin-s", type=float, default=None, help="override the simulated period start [s]")
     p.add_argument("--end-s", type=float, default=None, help="override the simulated period end [s]")
+    p.add_argument("--start", default=None, metavar="ISO",
+                   help="local date and time of simulation time 0, e.g. 2026-03-10T08:00 (overrides [clock] start; "
+                        "a window is expanded to a day at these hours)")
+    p.add_argument("--timezone", default=None, metavar="ZONE",
+                   help="IANA time zone of --start, e.g. Europe/Rome (default: the scenario's, else UTC)")
+    p.add_argument("--country", default=None, metavar="CODE",
+                   help="public holidays of this country (ISO 3166-1, e.g. IT; default: the time zone's)")
+    p.add_argument("--irradiation", default=None, metavar="FILE",
+                   help="weather for the solar comparison in report.html: PVGIS TMY, EPW, SAM/NSRDB CSV, or a monthly "
+                        "table month,irradiation_kwh_per_m2_day (overrides [weather] file; default: pvlib clear sky)")
     p.add_argument("--day-types", default=None, metavar="NAMES",
                    help="day types to run: 'all' or names like weekday,sunday (default: the scenario's first)")
     p.add_argument("--engine", choices=ENGINES, default="local",
@@ -130,7 +140,8 @@ def run(args) -> int:
     result = run_scenario(args.scenario, seeds=args.seeds, design=args.design, drive=args.drive,
                           progress=progress, begin_s=args.begin_s, end_s=args.end_s,
                           day_types=args.day_types, engine=args.engine, workers=args.workers,
-                          scheduler=args.scheduler, store=store, on_unit=progress.unit)
+                          scheduler=args.scheduler, store=store, on_unit=progress.unit,
+                          start=args.start, timezone=args.timezone, country=args.country)
     progress.done(f"{len(result.units)} unit(s) ({len(result.ran)} run, {len(result.reused)} found in {store}): "
                   f"{len(result.crossings):,} crossings, {len(result.axles):,} axles in "
                   f"{time.perf_counter() - t0:.1f} s")

@@ -11,6 +11,12 @@ A scenario may name its day types in ``scenario.toml``::
     days_per_year = 10
     routes = ["traffic.rou.xml"]   # another set of route files (relative to the folder)
     scale = 0.4
+    days = ["holiday"]             # which dates it stands for (default: what its name says,
+                                   # sbeh_yield.inputs.calendar.NAMED_DAYS)
+
+With a stated ``[clock]`` (:mod:`sbeh_yield.inputs.clock`) ``days_per_year`` may be left out: it is
+then the number of dates of the clock's year that the day type stands for
+(:mod:`sbeh_yield.inputs.calendar`, public holidays of the clock's country).
 
 Each day type is a route-file set (default: the scenario's own), a demand scaling factor
 (SUMO's ``--scale``, default 1) or both, and a number of days in a year (a number >= 0; they
@@ -26,6 +32,7 @@ not an extrapolation.
 from __future__ import annotations
 
 import dataclasses
+import math
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Sequence
@@ -37,7 +44,7 @@ from sbeh_yield.inputs.tomlio import check_keys, number, resolve_path
 DEFAULT_NAME = "day"
 DAYS_PER_YEAR = 365.0
 MAX_DAYS_PER_YEAR = 366.0
-_KEYS = {"days_per_year", "scale", "routes", "description"}
+_KEYS = {"days_per_year", "scale", "routes", "description", "days"}
 
 
 @dataclass(frozen=True)
@@ -50,6 +57,10 @@ class DayType:
     scale: float = 1.0
     route_files: tuple[Path, ...] | None = None
     vtypes: Any = field(default=None, compare=False, repr=False)
+    #: Which dates it stands for (weekday names, "holiday"; :mod:`sbeh_yield.inputs.calendar`); None: not said.
+    days: tuple[str, ...] | None = None
+    #: Whether ``days_per_year`` was stated (else the default, or the calendar's count).
+    days_stated: bool = True
 
     def spec(self) -> dict:
         """What changes the traffic (for content hashes): the demand, not the day count."""
@@ -57,16 +68,20 @@ class DayType:
                 "routes": None if self.route_files is None else [p.name for p in self.route_files]}
 
 
-def parse_day_types(table, *, file: Path, folder: Path) -> dict[str, DayType]:
+def parse_day_types(table, *, file: Path, folder: Path, calendar: bool = False) -> dict[str, DayType]:
     """The day types of a ``[day_types]`` table in file order (``{"day": 365 days}`` if None);
     route files are relative to ``folder`` (their vTypes are read by the scenario's loader).
 
     Raises :class:`InputError` naming ``file`` and the field for an unknown key, a missing or
     negative ``days_per_year``, a ``scale`` <= 0, a missing route file, or days that add up to
-    more than 366.
+    more than 366. With ``calendar`` (a stated clock) ``days_per_year`` may be missing (NaN here:
+    :func:`sbeh_yield.inputs.calendar.apply_calendar` counts it).
     """
+    from sbeh_yield.inputs.calendar import parse_days
+
     if table is None:
-        return {DEFAULT_NAME: DayType(DEFAULT_NAME, DAYS_PER_YEAR)}
+        return {DEFAULT_NAME: DayType(DEFAULT_NAME, DAYS_PER_YEAR, days=parse_days(None, DEFAULT_NAME, file=file,
+                                                                                     field=""), days_stated=False)}
     if not isinstance(table, dict) or not table:
         raise InputError("expected a table of day types like [day_types.weekday]", file=file,
                          field="day_types")
@@ -76,13 +91,16 @@ def parse_day_types(table, *, file: Path, folder: Path) -> dict[str, DayType]:
         if not isinstance(spec, dict):
             raise InputError("expected a table (days_per_year, scale, routes)", file=file, field=where)
         check_keys(spec, _KEYS, file=file, where=where)
-        days = number(spec, "days_per_year", file=file, where=where, minimum=0.0)
+        stated = "days_per_year" in spec or not calendar
+        days = number(spec, "days_per_year", file=file, where=where, minimum=0.0) if stated else math.nan
         scale = number(spec, "scale", file=file, where=where, positive=True, default=1.0)
         routes = None
         if "routes" in spec:
             routes = _route_files(folder, spec["routes"], file, f"{where}.routes")
-        out[name] = DayType(str(name), days, scale, routes)
-    total = sum(d.days_per_year for d in out.values())
+        out[name] = DayType(str(name), days, scale, routes,
+                            days=parse_days(spec.get("days"), str(name), file=file, field=f"{where}.days"),
+                            days_stated=stated)
+    total = sum(d.days_per_year for d in out.values() if d.days_stated)
     if total > MAX_DAYS_PER_YEAR:
         raise InputError(f"days_per_year add up to {total:g} (at most {MAX_DAYS_PER_YEAR:g})",
                          file=file, field="day_types")

@@ -17,6 +17,13 @@ A scenario folder holds ``scenario.toml``::
     [run]
     seeds = [1, 2]
 
+    [clock]                        # optional: when simulation time 0 is (sbeh_yield.inputs.clock)
+    start = "2026-03-10T08:00"
+    timezone = "Europe/Rome"
+
+    [weather]                      # optional: the weather of the solar comparison
+    file = "site.epw"              # PVGIS TMY, EPW, SAM/NSRDB CSV or a monthly table (sbeh_yield.inputs.weather)
+
 Paths are relative to the scenario folder. ``begin_s``/``end_s`` may also sit at the top level.
 ``pos_m`` is the bump's leading edge along the lane [m] from the lane start, in driving direction.
 
@@ -45,7 +52,8 @@ import pandas as pd
 from sbeh_yield import bounds
 from sbeh_yield.budgets import exceedance, profiles, seasons
 from sbeh_yield.errors import InputError
-from sbeh_yield.inputs import daytypes
+from sbeh_yield.inputs import calendar, daytypes
+from sbeh_yield.inputs.clock import Clock, assumed_clock, parse_clock
 from sbeh_yield.inputs.design import Design, load_design
 from sbeh_yield.inputs.validate import check_seed, check_seed_count
 from sbeh_yield.inputs.csvtable import LINE, read_csv_table
@@ -70,7 +78,9 @@ BUMP_COLUMNS = ("bump_id", "lanes", "design", "crossing_speed_kmh")
 _TOP_KEYS = {"sumo", "bumps", "run", "begin_s", "end_s", "name", "description", "sources",
              "day_types",  # [day_types.*]: parsed by sbeh_yield.inputs.daytypes
              # assessment tables, parsed by sbeh_yield.budgets.exceedance, .seasons, .profiles
-             "uncertainty", "traffic_factors", "hourly_profile"}
+             "uncertainty", "traffic_factors", "hourly_profile",
+             "clock",  # [clock]: parsed by sbeh_yield.inputs.clock
+             "weather"}  # [weather] file: read by sbeh_yield.inputs.weather
 _SUMO_KEYS = {"config", "net", "routes", "additional", "begin_s", "end_s"}
 _BUMP_KEYS = {"file", "slow_before_m", "slow_after_m", "approach_m", "approach_speed_kmh",
               "no_lane_change_after_m", "match_radius_m"}
@@ -129,6 +139,20 @@ class Scenario:
     sumo_options: dict[str, str] = field(default_factory=dict, repr=False)
     #: Options of the configuration that the run ignores, with the reason (named in a warning).
     sumo_ignored: dict[str, str] = field(default_factory=dict, repr=False)
+    #: The stated clock (``[clock]`` or a command-line override; :func:`with_clock`); None: not stated.
+    clock: Clock | None = None
+    #: ``[weather] file``: the weather of the solar comparison (None: clear sky).
+    weather_file: Path | None = None
+
+    def run_clock(self) -> Clock | None:
+        """The clock a run uses: the stated one, else midnight of the reference date for a scenario
+        whose own period is whole days (:func:`sbeh_yield.inputs.clock.assumed_clock`), else None."""
+        return self.clock if self.clock is not None else assumed_clock(self.begin_s, self.end_s)
+
+    def year_calendar(self) -> "calendar.YearCalendar | None":
+        """The calendar of the run clock's year with the day types' dates (None: no clock)."""
+        clock = self.run_clock()
+        return None if clock is None else calendar.calendar_of(clock, self.day_types)
 
 
 def load_scenario(path: str | Path) -> Scenario:
@@ -148,7 +172,11 @@ def load_scenario(path: str | Path) -> Scenario:
     check_keys(raw, _TOP_KEYS, file=toml_path)
     name, description, sources = _texts(raw, toml_path, base.name)
     assessment = _assessment_tables(raw, toml_path, name)
-    types = daytypes.parse_day_types(raw.get("day_types"), file=toml_path, folder=base)
+    clock = parse_clock(raw.get("clock"), file=toml_path)
+    weather_file = _weather_file(raw, base, toml_path)
+    types = daytypes.parse_day_types(raw.get("day_types"), file=toml_path, folder=base, calendar=clock is not None)
+    if clock is not None:
+        types = _calendar_day_types(types, clock, toml_path)
     sumo = _table(raw, "sumo", toml_path)
     check_keys(sumo, _SUMO_KEYS, file=toml_path, where="sumo")
 
@@ -200,7 +228,7 @@ def load_scenario(path: str | Path) -> Scenario:
     vtypes = read_vtypes(list(routes) + list(adds))
     check_vtypes(vtypes)
     types = {n: _with_vtypes(d, adds) for n, d in types.items()}
-    return Scenario(dir=base, toml_path=toml_path,
+    return Scenario(clock=clock, weather_file=weather_file, dir=base, toml_path=toml_path,
                     sumo_config=cfg.path if cfg is not None else None, net_file=net,
                     route_files=tuple(routes), additional_files=tuple(adds), begin_s=begin_s,
                     end_s=end_s, step_length_s=step, ballistic=ballistic,
@@ -209,6 +237,34 @@ def load_scenario(path: str | Path) -> Scenario:
                     sources=sources, day_types=types, designs=designs, **assessment,
                     sumo_options=dict(cfg.options) if cfg is not None else {},
                     sumo_ignored=dict(cfg.ignored) if cfg is not None else {})
+
+
+def with_clock(scenario: Scenario, clock: Clock | None) -> Scenario:
+    """The scenario on another stated clock (a command-line ``--start``): its day types' unstated
+    days a year counted on the new clock's calendar."""
+    if clock is None or clock == scenario.clock:
+        return scenario
+    return dataclasses.replace(scenario, clock=clock,
+                               day_types=_calendar_day_types(scenario.day_types, clock, scenario.toml_path))
+
+
+def _calendar_day_types(types: dict, clock: Clock, file: Path) -> dict:
+    """Day types on a stated clock: each must say which dates it stands for; unstated days a year
+    are the calendar's counts (at most 366 in all)."""
+    calendar.check_day_types(types, file=file)
+    out = calendar.apply_calendar(types, calendar.calendar_of(clock, types))
+    total = sum(d.days_per_year for d in out.values())
+    if total > daytypes.MAX_DAYS_PER_YEAR:
+        raise InputError(f"days_per_year add up to {total:g} on the calendar of {clock.year} "
+                         f"(at most {daytypes.MAX_DAYS_PER_YEAR:g})", file=file, field="day_types")
+    return out
+
+
+def _weather_file(raw: dict, base: Path, file: Path) -> Path | None:
+    """``[weather] file`` (relative to the scenario folder), checked to exist (read when the report is made)."""
+    table = _table(raw, "weather", file, required=False)
+    check_keys(table, {"file"}, file=file, where="weather")
+    return _existing(base, table["file"], file, "weather.file") if "file" in table else None
 
 
 def _texts(raw: dict, file: Path, folder_name: str) -> tuple[str, str, dict]:
@@ -642,5 +698,5 @@ def lane_rows(bumps: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
-__all__ = ["Scenario", "BumpSettings", "load_scenario", "read_bumps", "read_vtypes", "resolve_path",
+__all__ = ["Scenario", "BumpSettings", "load_scenario", "with_clock", "read_bumps", "read_vtypes", "resolve_path",
            "read_sumocfg", "lane_rows", "BUMP_FOOTPRINT_M"]
