@@ -16,9 +16,10 @@ def register(sub) -> None:
     p.add_argument("--latitude", type=float, default=None, help="site latitude [deg] (networks without projection)")
     p.add_argument("--longitude", type=float, default=None, help="site longitude [deg]")
     p.add_argument("--costs", default=None, metavar="FILE.toml", help="cost inputs (default: data/costs.toml)")
-    p.add_argument("--irradiation", default=None, metavar="FILE.csv",
-                   help="monthly irradiation in the panel's plane: month,irradiation_kwh_per_m2_day "
-                        "(default: pvlib clear sky at the site)")
+    p.add_argument("--irradiation", default=None, metavar="FILE",
+                   help="weather for the solar comparison: a PVGIS TMY (CSV/JSON), EPW or SAM/NSRDB CSV file (read "
+                        "offline by pvlib.iotools), or a monthly table month,irradiation_kwh_per_m2_day "
+                        "(default: the scenario's [weather] file, else pvlib clear sky at the site)")
     p.add_argument("--days-per-year", type=float, default=None,
                    help="days a year like the simulated one(s), for yearly energy and LCOE (default: the day types' "
                         "days a year from the run, the rest of the year like them)")
@@ -33,10 +34,12 @@ def run(args) -> int:
     if args.days_per_year is not None and not 0 < args.days_per_year <= 366:
         raise InputError(f"must be in (0, 366], got {args.days_per_year:g}", field="--days-per-year")
     tables, provenance = folder_tables(args.out_dir)
+    scenario = _scenario(args.scenario, provenance)
+    irradiation = args.irradiation or (getattr(scenario, "weather_file", None) if scenario is not None else None)
     tables, provenance, notes = report_inputs(
-        tables, provenance, scenario=_scenario(args.scenario, provenance), latitude_deg=args.latitude,
+        tables, provenance, scenario=scenario, latitude_deg=args.latitude,
         longitude_deg=args.longitude,
-        costs_path=args.costs, irradiation_path=args.irradiation, days_per_year=args.days_per_year)
+        costs_path=args.costs, irradiation_path=irradiation, days_per_year=args.days_per_year)
     path = render_report(tables, Path(args.output) if args.output else Path(args.out_dir) / "report.html",
                          provenance=provenance, notes=notes)
     print(f"report: {path}")

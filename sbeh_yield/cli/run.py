@@ -94,15 +94,22 @@ def print_bump_table(table) -> None:
         table["clipped"] = [f"{kwh:.3f} kWh/d ({share:.0%})" if show else "-" for kwh, share, show
                             in zip(table["clipped_kwh_per_day"], table["clipped_share"], shown)]
     table = table.drop(columns=[c for c in ("clipped_kwh_per_day", "clipped_share") if c in table])
+    unexpanded = "window" in table
+    table = table.drop(columns=[c for c in ("window",) if c in table])
     with pd.option_context("display.width", 200, "display.max_columns", 20, "display.max_colwidth", 70):
         print(table.to_string(index=False, formatters={
             "vehicles_per_day": "{:,.0f}".format, "kwh_per_day": "{:.3f}".format, "kwh_in_window": "{:.3f}".format,
+            "vehicles_in_window": "{:,.0f}".format,
             "mean_power_w": "{:.2f}".format}))
     if "clipped" in table:
         print("(clipped: what the rated chain's limits cost, not delivered: the winding's extra loss while the brake "
               "chopper holds the bus at the generator's speed or the converter's voltage limit, and the bus energy the "
               "chopper burns below the converter's start-up voltage or above its ratings; share of the converter's "
               "energy plus it; per limit in daily.parquet and report.html; docs/physics.md, Rated chain)")
+    if unexpanded:
+        from sbeh_yield.inputs.clock import HOW_TO_STATE
+
+        print(f"(a window shorter than a day without a clock: as simulated, not expanded to a day; {HOW_TO_STATE})")
     if "profile" in table:
         print(f"(a window shorter than a day: per day is the window expanded by the hourly profile "
               f"'{table['profile'].iloc[0]}', window.parquet; kwh_in_window is as simulated)")
@@ -137,6 +144,10 @@ def run(args) -> int:
         raise InputError("a scheduler address needs --engine dask", field="--scheduler")
     store = Path(args.store) if args.store else Path(args.out) / "units"
     check_out(args.out, report_names(RunResult, not args.no_plots), store=store)
+    if args.irradiation and not args.no_plots:  # bad weather is refused before the work, not after it
+        from sbeh_yield.inputs.weather import read_irradiation
+
+        read_irradiation(args.irradiation)
     result = run_scenario(args.scenario, seeds=args.seeds, design=args.design, drive=args.drive,
                           progress=progress, begin_s=args.begin_s, end_s=args.end_s,
                           day_types=args.day_types, engine=args.engine, workers=args.workers,
@@ -150,7 +161,7 @@ def run(args) -> int:
 
         print(summary_line(result.provenance["traffic"]), file=sys.stderr)
     paths = write_reports(result, args.out, plots=not args.no_plots, quiet=args.quiet,
-                          logs={"sumo.log": result.sumo_log})
+                          logs={"sumo.log": result.sumo_log}, irradiation=args.irradiation)
     if args.json:
         print(bump_table_json(bump_table(result)))
         return 0

@@ -163,13 +163,16 @@ class _Report:
         self.p = dict(provenance or {})
         self.notes = list(notes)
         self.currency = currency or self.p.get("currency") or "currency"
+        w = self.t.get("window")
+        #: A window without a clock: figures are the window's as simulated, not per day.
+        self.per_window = bool(w is not None and len(w) and "expanded" in w.columns and not w["expanded"].all())
         self.energy = self._bump_energy() if _has(self.t, "daily") else None
 
     # shared numbers
     def _bump_energy(self) -> pd.DataFrame:
         from sbeh_yield.studies.economics import bump_energy
 
-        e = bump_energy(self.t["daily"])
+        e = bump_energy(self.t["daily"], per_window=self.per_window)
         exc = self.t.get("exceedance")
         if exc is not None and len(exc) and "design" not in e.columns:
             # P50/P90 as probabilities of exceedance over every uncertainty source (budgets.exceedance)
@@ -182,7 +185,7 @@ class _Report:
         d = self.t.get("daily_simulated", self.t["daily"])
         if "vehicles" in d.columns:
             d = d[d["duration_s"] > 0]
-            v = (d["vehicles"] * 86400.0 / d["duration_s"]).groupby(d["bump_id"]).mean()
+            v = (d["vehicles"] * (1.0 if self.per_window else 86400.0 / d["duration_s"])).groupby(d["bump_id"]).mean()
             e["vehicles_per_day"] = e["bump_id"].map(v).to_numpy()
         return e
 
@@ -191,7 +194,12 @@ class _Report:
             return []
         out = []
         h = float(self.energy["simulated_hours_per_day"].min())
-        if "daily_simulated" in self.t and self.t["daily_simulated"] is not None:
+        if self.per_window:
+            out.append(f"Only {h:.3g} h were simulated and the simulation clock's start is not stated: the window is "
+                       "reported as simulated, not expanded to a day; every 'kWh' below is the energy in the window. "
+                       'State when the clock starts ([clock] start = "2026-03-10T08:00", timezone = "Europe/Rome" in '
+                       "scenario.toml, or run --start) to expand it by the hourly profile at its real hours.")
+        elif "daily_simulated" in self.t and self.t["daily_simulated"] is not None:
             sim = self.t["daily_simulated"]
             hours = float(sim["duration_s"].max()) / 3600.0 if len(sim) else 0.0
             profile = str(self.t["daily"]["profile"].iloc[0]) if "profile" in self.t["daily"] else "?"
@@ -247,8 +255,9 @@ class _Report:
         runs = runs or {}
         lcoe = self._by_bump("economics_bumps", "lcoe_p50")
         p90 = "P90 (exceeded with 90 % probability)" if e.attrs.get("exceedance") else "P90 (exceeded 90 % of days)"
-        headers = ["bump", "vehicles per day", "delivered kWh/day, mean", "P50", p90, "devices it runs (battery)",
-                   f"cost of energy, P50 [{self.currency}/kWh]"]
+        per = "in the window" if self.per_window else "per day"
+        headers = ["bump", f"vehicles {per}", f"delivered kWh {per}, mean" if self.per_window else "delivered kWh/day, mean",
+                   "P50", p90, "devices it runs (battery)", f"cost of energy, P50 [{self.currency}/kWh]"]
         rows = []
         for r in e.itertuples():
             rows.append([cell(_bump_label(r)), ncell(getattr(r, "vehicles_per_day", math.nan)),
@@ -259,7 +268,11 @@ class _Report:
         best = e.iloc[0]
         p50 = best["energy_delivered_kwh_per_day_p50"]
         power = f"a mean power of {num(p50 * 1000.0 / 24.0)} W"
-        if len(e) == 1:
+        if self.per_window:
+            lead = [f"In the simulated window (not a day: it has no clock) the bumps deliver between "
+                    f"{num(e['energy_delivered_kwh_per_day_p50'].min())} and "
+                    f"{num(e['energy_delivered_kwh_per_day_p50'].max())} kWh (P50, after the power electronics)."]
+        elif len(e) == 1:
             lead = [f"The bump {best['bump_id']} delivers {num(p50)} kWh a day (P50, after the power electronics), "
                     f"{power}."]
         else:

@@ -75,7 +75,9 @@ def page_tables(tables: Mapping[str, pd.DataFrame]) -> dict[str, pd.DataFrame]:
 
     out = {k: v for k, v in tables.items() if isinstance(v, pd.DataFrame)}
     window = out.pop("window", None)
-    if window is not None and len(window):
+    if window_unexpanded(window):  # a window without a clock: as simulated, never scaled to a day
+        out["window"] = window
+    elif window is not None and len(window):
         out["daily_simulated"] = out.get("daily")
         out["daily"] = daily_from_window(window)
     month_hour = out.pop("month_hour", None)
@@ -91,6 +93,11 @@ def page_tables(tables: Mapping[str, pd.DataFrame]) -> dict[str, pd.DataFrame]:
                                        "device": device}))
         out["losses"] = pd.concat(steps, ignore_index=True)
     return out
+
+
+def window_unexpanded(window) -> bool:
+    """The ``window`` table is of a window reported as simulated (it has no clock), not expanded."""
+    return window is not None and len(window) > 0 and "expanded" in window.columns and not window["expanded"].all()
 
 
 def report_inputs(tables: Mapping[str, pd.DataFrame], provenance: Mapping, *, scenario=None,
@@ -112,7 +119,8 @@ def report_inputs(tables: Mapping[str, pd.DataFrame], provenance: Mapping, *, sc
         The site, where the network has no projection (a projection wins over them only if they
         are not given).
     costs_path, irradiation_path : path, optional
-        ``costs.toml`` (default ``data/costs.toml``); a monthly irradiation CSV for the PV side.
+        ``costs.toml`` (default ``data/costs.toml``); a weather file for the PV side (PVGIS TMY, EPW,
+        SAM/NSRDB CSV or a monthly table: :func:`sbeh_yield.inputs.weather.read_irradiation`).
     days_per_year : number or mapping day type -> days, optional
         How the simulated days make a year (default: the provenance's ``days_per_year`` of the
         day types run, else 365 days like the simulated ones); see
@@ -127,8 +135,10 @@ def report_inputs(tables: Mapping[str, pd.DataFrame], provenance: Mapping, *, sc
     from sbeh_yield.studies import economics as ec
 
     check_lonlat(latitude_deg, longitude_deg)
+    from sbeh_yield.inputs.weather import read_irradiation
+
     costs = ec.load_costs(costs_path)
-    irradiation = ec.read_monthly_irradiation(irradiation_path) if irradiation_path else None
+    irradiation = read_irradiation(irradiation_path) if irradiation_path else None
     out = dict(tables)
     notes: list[str] = []
     prov = dict(provenance)
@@ -159,11 +169,17 @@ def report_inputs(tables: Mapping[str, pd.DataFrame], provenance: Mapping, *, sc
                          f"cost of energy take the other {365 - covered:g} days to be like them (run every day "
                          "type, --day-types all, for the year).")
     prov["report_days_per_year"] = days_per_year
+    if window_unexpanded(out.get("window")):
+        notes.append("The simulated window has no clock, so it has no energy per day: the cost of energy and the "
+                     "solar comparison were not computed (state when the simulation clock starts to expand it).")
+        return out, prov, notes
     assessment = ec.assess(out["daily"], out.get("sizing"), costs=costs, irradiation=irradiation,
                            latitude_deg=None if site is None else site[1],
                            longitude_deg=None if site is None else site[0], days_per_year=days_per_year)
     out.update(assessment.tables())
     notes += assessment.notes
+    if assessment.irradiation is not None and "source" in assessment.irradiation.columns:
+        notes.append(f"The solar comparison's weather: {assessment.irradiation['source'].iloc[0]}.")
     prov.update(currency=costs.currency, costs_file=costs.path, cost_price_year=costs.price_year)
     if irradiation_path:
         prov["irradiation_file"] = str(irradiation_path)

@@ -145,20 +145,45 @@ def _pid_of(text: str) -> int | None:
 # --- writing -----------------------------------------------------------------------------------
 
 def write_reports(result, out: str | Path, *, plots: bool = True, logs: dict[str, str] | None = None,
-                  quiet: bool = False) -> list[Path]:
-    """Write every report of ``result`` (its :meth:`~sbeh_yield.results.Result.tables`), its plots and
-    ``logs`` (``{file name: text}``) into ``out``, all together; returns the final paths."""
-    extra = (lambda folder: _plots(result, folder) + [_page(result, folder)]) if plots else None
+                  quiet: bool = False, irradiation: str | Path | None = None) -> list[Path]:
+    """Write every report of ``result`` (its :meth:`~sbeh_yield.results.Result.tables`), the year's hourly
+    series as CSV (``year_hourly.csv``, where there is one), its plots and ``logs`` (``{file name: text}``)
+    into ``out``, all together; returns the final paths. ``irradiation``: the weather file of the solar
+    comparison (default: the scenario's ``[weather] file``, else clear sky)."""
+    def extra(folder: Path) -> list[Path]:
+        paths = _year_csv(result, folder)
+        return paths + (_plots(result, folder) + [_page(result, folder, irradiation)] if plots else [])
+
     return write_tables(result.tables(), out, provenance=result.provenance, extra=extra, logs=logs, quiet=quiet)
 
 
-def _page(result, folder: Path) -> Path:
+#: The year's hourly series for SAM and pvlib (:func:`sbeh_yield.budgets.calendar_year.year_hours_csv`).
+YEAR_CSV = "year_hourly.csv"
+
+
+def _year_csv(result, folder: Path) -> list[Path]:
+    """``year_hourly.csv``: the delivered energy of each hour of the year per bump (none without the series)."""
+    from sbeh_yield.budgets.calendar_year import year_hours_csv
+
+    year = getattr(result, "year_hourly", None)
+    if year is None or not len(year):
+        return []
+    path = folder / YEAR_CSV
+    with atomic_path(path) as tmp:
+        year_hours_csv(year).to_csv(tmp, index=False, date_format="%Y-%m-%dT%H:%M:%S%z")
+    return [path]
+
+
+def _page(result, folder: Path, irradiation=None) -> Path:
     """``report.html``: the self-contained page of the result (:mod:`sbeh_yield.output.html`)."""
     from sbeh_yield.output.html import render_report
     from sbeh_yield.output.report_inputs import report_inputs, result_tables
 
-    tables, provenance, notes = report_inputs(result_tables(result), result.provenance,
-                                              scenario=getattr(result, "scenario", None))
+    scenario = getattr(result, "scenario", None)
+    if irradiation is None and scenario is not None:
+        irradiation = getattr(scenario, "weather_file", None)
+    tables, provenance, notes = report_inputs(result_tables(result), result.provenance, scenario=scenario,
+                                              irradiation_path=irradiation)
     return render_report(tables, folder / "report.html", provenance=provenance, notes=notes)
 
 
@@ -255,6 +280,8 @@ def _reference(summary) -> tuple:
 def report_names(result_kind: Callable | type, plots: bool) -> list[str]:
     """File names a result kind writes (for :func:`check_out` before the work)."""
     names = [f"{n}.parquet" for n in result_kind.REPORTS] + (["sumo.log"] if hasattr(result_kind, "sumo_log") else [])
+    if "year_hourly" in result_kind.REPORTS:
+        names.append(YEAR_CSV)
     if plots:
         names += list(PLOTS)
     return names

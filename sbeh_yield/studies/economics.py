@@ -255,7 +255,7 @@ def _groups(df: pd.DataFrame) -> list[str]:
     return [c for c in ("design", "day_type") if c in df.columns and df[c].nunique() > 1] + ["bump_id"]
 
 
-def bump_energy(daily: pd.DataFrame) -> pd.DataFrame:
+def bump_energy(daily: pd.DataFrame, per_window: bool = False) -> pd.DataFrame:
     """Delivered energy per bump per day: mean, P50 and P90 over the simulated seed-days.
 
     Parameters
@@ -270,14 +270,15 @@ def bump_energy(daily: pd.DataFrame) -> pd.DataFrame:
         ``[design, day_type,] bump_id, seed_days, simulated_hours_per_day,
         energy_delivered_kwh_per_day_mean, _p50, _p90``. Each seed-day is scaled to 24 h from its
         simulated part (``duration_s``); P90 is the value exceeded on 90 % of the seed-days (the
-        10th percentile), P50 the median, as in energy-yield assessments.
+        10th percentile), P50 the median, as in energy-yield assessments. ``per_window``: a window
+        without a clock, not scaled (the ``_per_day_`` columns then hold the energy in the window).
     """
     need = ["seed", "bump_id", "day", "duration_s", "energy_delivered_wh"]
     missing = [c for c in need if c not in daily.columns]
     if missing:
         raise InputError(f"missing column(s) {', '.join(missing)}", field="daily")
     df = daily[daily["duration_s"] > 0].copy()
-    df["kwh_per_day"] = df["energy_delivered_wh"] / 1000.0 * 86400.0 / df["duration_s"]
+    df["kwh_per_day"] = df["energy_delivered_wh"] / 1000.0 * (1.0 if per_window else 86400.0 / df["duration_s"])
     rows = []
     for key, g in df.groupby(_groups(df), sort=True):
         key = key if isinstance(key, tuple) else (key,)
@@ -309,7 +310,7 @@ def seed_years(daily: pd.DataFrame, days_per_year: float | Mapping[str, float] =
     if missing:
         raise InputError(f"missing column(s) {', '.join(missing)}", field="daily")
     df = daily[daily["duration_s"] > 0].copy()
-    df["kwh_per_day"] = df["energy_delivered_wh"] / 1000.0 * 86400.0 / df["duration_s"]
+    df["kwh_per_day"] = df["energy_delivered_wh"] / 1000.0 * (1.0 if per_window else 86400.0 / df["duration_s"])
     if "day_type" not in df.columns:
         df["day_type"] = ""
     keys = [c for c in ("design",) if c in df.columns and df[c].nunique() > 1] + ["bump_id", "seed"]
