@@ -123,6 +123,7 @@ def bump_table(result: Result) -> pd.DataFrame:
     if unexpanded:  # a window without a clock: as simulated, never scaled to a day
         per_seed["kwh_in_window"] = per_seed["energy_wh"].to_numpy() / 1000.0
         per_seed["vehicles_in_window"] = per_seed["vehicles"].to_numpy(dtype=float)
+        per_seed["clipped_kwh_in_window"] = per_seed["clipped_energy_wh"].to_numpy() / 1000.0
         per_seed["kwh_per_day"] = per_seed["vehicles_per_day"] = per_seed["clipped_kwh_per_day"] = float("nan")
     elif window is not None and len(window):
         w = window.set_index(keys + ["seed"])
@@ -130,7 +131,7 @@ def bump_table(result: Result) -> pd.DataFrame:
         per_seed["kwh_per_day"] = w["energy_wh_per_day_estimate"].reindex(per_seed.index).to_numpy() / 1000.0
         per_seed["vehicles_per_day"] = w["vehicles_per_day_estimate"].reindex(per_seed.index).to_numpy()
     cols = ["kwh_per_day", "vehicles_per_day", "clipped_kwh_per_day", "clipped_share"] + (
-        ["kwh_in_window"] if "kwh_in_window" in per_seed else []) + (["vehicles_in_window"] if unexpanded else [])
+        ["kwh_in_window"] if "kwh_in_window" in per_seed else []) + (["vehicles_in_window", "clipped_kwh_in_window"] if unexpanded else [])
     means = per_seed.groupby(level=keys, sort=False)[cols].mean()
     order = daily[keys].drop_duplicates()
     means = means.reindex(pd.MultiIndex.from_frame(order) if len(keys) > 1 else pd.Index(order[keys[0]]))
@@ -152,7 +153,8 @@ def bump_table(result: Result) -> pd.DataFrame:
         if unexpanded:
             out = {**{k: v for k, v in out.items() if k not in ("vehicles_per_day", "kwh_per_day", "mean_power_w",
                                                                  "clipped_kwh_per_day", "profile")},
-                   "vehicles_in_window": row["vehicles_in_window"], "window": "not expanded (no clock)"}
+                   "vehicles_in_window": row["vehicles_in_window"], "clipped_kwh_in_window": row["clipped_kwh_in_window"],
+                   "window": "not expanded (no clock)"}
         rows.append(out)
     table = pd.DataFrame(rows)
     for col in ("design", "day_type"):  # show them only where they tell bumps apart

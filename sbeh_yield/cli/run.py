@@ -90,10 +90,13 @@ def print_bump_table(table) -> None:
 
     table = table.copy()
     shown = table["clipped_share"] > CLIPPED_SHOWN_SHARE if "clipped_share" in table else None
+    per_day = "clipped_kwh_per_day" in table
     if shown is not None and shown.any():
-        table["clipped"] = [f"{kwh:.3f} kWh/d ({share:.0%})" if show else "-" for kwh, share, show
-                            in zip(table["clipped_kwh_per_day"], table["clipped_share"], shown)]
-    table = table.drop(columns=[c for c in ("clipped_kwh_per_day", "clipped_share") if c in table])
+        table["clipped"] = [f"{kwh:.3f} kWh{'/d' if per_day else ''} ({share:.0%})" if show else "-" for kwh, share, show
+                            in zip(table["clipped_kwh_per_day" if per_day else "clipped_kwh_in_window"],
+                                   table["clipped_share"], shown)]
+    table = table.drop(columns=[c for c in ("clipped_kwh_per_day", "clipped_kwh_in_window", "clipped_share")
+                                if c in table])
     unexpanded = "window" in table
     table = table.drop(columns=[c for c in ("window",) if c in table])
     with pd.option_context("display.width", 200, "display.max_columns", 20, "display.max_colwidth", 70):

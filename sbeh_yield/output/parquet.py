@@ -52,7 +52,7 @@ def to_arrow(df: pd.DataFrame, units: Mapping[str, str] | None = None,
         extra = columns.unregistered(df.columns, table)
         if extra:
             raise UnregisteredColumn(f"table {table!r}: column(s) {', '.join(extra)} not in sbeh_yield.columns")
-    arrow = pa.Table.from_pandas(df, preserve_index=False)
+    arrow = _from_pandas(df)
     units = {**columns.units_of(df.columns, table), **(units or {})}
     fields = []
     for field in arrow.schema:
@@ -65,6 +65,33 @@ def to_arrow(df: pd.DataFrame, units: Mapping[str, str] | None = None,
     meta[b"sbeh_yield"] = json.dumps(prov, sort_keys=True, default=str).encode()
     meta[b"units"] = json.dumps({f.name: units[f.name] for f in arrow.schema if f.name in units}).encode()
     return pa.Table.from_arrays(arrow.columns, schema=pa.schema(fields, metadata=meta))
+
+
+def _from_pandas(df: pd.DataFrame) -> pa.Table:
+    """``pa.Table.from_pandas`` with tz-aware columns (the clock's ``*_local``) converted here: their
+    instants as UTC with the zone in the Arrow type (pyarrow's own path takes ``Series.values``,
+    which pandas 3.1 deprecates for them)."""
+    zoned = [c for c in df.columns if isinstance(df[c].dtype, pd.DatetimeTZDtype)]
+    if not zoned:
+        return pa.Table.from_pandas(df, preserve_index=False)
+    arrow = pa.Table.from_pandas(df.drop(columns=zoned), preserve_index=False)
+    for c in zoned:
+        s = df[c]
+        values = pa.array(s.dt.tz_convert("UTC").dt.tz_localize(None).to_numpy(),
+                          type=pa.timestamp(s.dt.unit, tz=_zone_name(s.dt.tz)))
+        arrow = arrow.add_column(list(df.columns).index(c), str(c), values)
+    return arrow
+
+
+def _zone_name(tz) -> str:
+    """An Arrow time zone: the IANA name, or ``+HH:MM`` for a fixed offset."""
+    import datetime as dt
+
+    if isinstance(tz, dt.timezone):
+        minutes = int(tz.utcoffset(None).total_seconds() // 60)
+        sign = "+" if minutes >= 0 else "-"
+        return f"{sign}{abs(minutes) // 60:02d}:{abs(minutes) % 60:02d}"
+    return str(tz)
 
 
 def write_parquet(df: pd.DataFrame, path: str | Path, units: Mapping[str, str] | None = None,

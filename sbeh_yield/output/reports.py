@@ -260,7 +260,8 @@ def _plots(result, folder: Path) -> list[Path]:
 
         first_design = (lambda df: df[df["design"] == first[0]] if first[0] is not None and "design" in df else df)
         paths.append(plot_loss_waterfall(first_design(losses), folder / "loss_waterfall.png"))
-        paths.append(plot_month_hour(first_design(month_hour), folder / "month_hour.png"))
+        if month_hour is not None and len(month_hour):  # none for a window without a clock
+            paths.append(plot_month_hour(first_design(month_hour), folder / "month_hour.png"))
     scenario = getattr(result, "scenario", None)
     if scenario is not None:
         energy = sub["summary"].set_index("bump_id")["energy_delivered_wh_mean"]
