@@ -310,7 +310,7 @@ def seed_years(daily: pd.DataFrame, days_per_year: float | Mapping[str, float] =
     if missing:
         raise InputError(f"missing column(s) {', '.join(missing)}", field="daily")
     df = daily[daily["duration_s"] > 0].copy()
-    df["kwh_per_day"] = df["energy_delivered_wh"] / 1000.0 * (1.0 if per_window else 86400.0 / df["duration_s"])
+    df["kwh_per_day"] = df["energy_delivered_wh"] / 1000.0 * 86400.0 / df["duration_s"]
     if "day_type" not in df.columns:
         df["day_type"] = ""
     keys = [c for c in ("design",) if c in df.columns and df[c].nunique() > 1] + ["bump_id", "seed"]
