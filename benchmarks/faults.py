@@ -28,7 +28,8 @@ from sbeh_yield import bounds  # noqa: E402
 from sbeh_yield.harvest import axles as hv  # noqa: E402
 from sbeh_yield.inputs.design import load_design  # noqa: E402
 from sbeh_yield.inputs.scenario import load_scenario  # noqa: E402
-from sbeh_yield.traffic import cache, netprep  # noqa: E402
+from sbeh_yield import cache
+from sbeh_yield.traffic import netprep  # noqa: E402
 
 
 def time_prepare(scenario: str, repeats: int) -> dict:

@@ -37,6 +37,10 @@ GRAVITY_MPS2 = 9.80665
 #: Environment variable naming warning bounds to keep quiet (comma-separated keys, or ``all``).
 QUIET_ENV = "SBEH_YIELD_QUIET_BOUNDS"
 
+MIN_SPEED_MPS = 0.3
+"""Speeds below this (a crawl, ~1 km/h, or a stop on the bump) are simulated at this speed [m/s]
+(the kernel's floor: the harvest and the counts both apply it)."""
+
 
 class PlausibilityWarning(UserWarning):
     """A physical input outside its usual range (but inside what is possible)."""
@@ -123,7 +127,7 @@ BOUNDS: dict[str, Bound] = {b.key: b for b in (
     _B("vehicle.axle_load_kg", 10.0, 20000.0, "kg", "US single-axle limit 20,000 lb = 9.1 t (23 CFR 658.17); EU drive axle 11.5 t (96/53/EC); overloaded axles are weighed at up to ~15 t", warn_high=13000.0),
     # --- scenarios -------------------------------------------------------------------------
     _B("scenario.period_s", 1.0, 366 * 86400.0, "s", "at most a (leap) year: day types and the yearly budget cover <= 366 days (inputs/daytypes.py); longer studies are day types x days_per_year", warn_high=7 * 86400.0),
-    _B("bump.crossing_speed_kmh", 1.0, 80.0, "km/h", f"{_PAPER}: tests at 2, 5 and 10 km/h; ITE speed humps are designed for 15-20 mph (24-32 km/h); below ~1 km/h the kernel floors the speed (harvest/axles.py MIN_SPEED_MPS = 0.3 m/s); never above the lane's limit", warn_high=40.0),
+    _B("bump.crossing_speed_kmh", 1.0, 80.0, "km/h", f"{_PAPER}: tests at 2, 5 and 10 km/h; ITE speed humps are designed for 15-20 mph (24-32 km/h); below ~1 km/h the kernel floors the speed (bounds.MIN_SPEED_MPS = 0.3 m/s); never above the lane's limit", warn_high=40.0),
     # --- counts of work: checked before anything is allocated ----------------------------------
     _B("run.seeds", 1.0, 1000.0, "1", "each seed is a SUMO run per day type and design, all combined in memory: a campus weekday is 3,372 crossings, 6,892 axles and 25,200 state-of-charge rows, ~7 MB, and ~2.5 s of CPU (measured 2026-12-23), so 1,000 seeds are ~7 GB and ~40 min per day type and design; the spread across seeds needs tens"),
     _B("run.workers", 1.0, 512.0, "1", "a worker is a Python process with pandas, numba and libsumo loaded, ~340 MB resident (measured 2026-12-23): 512 are ~170 GB; the largest two-socket hosts have 384 cores (2 x AMD EPYC 9965)"),

@@ -22,6 +22,10 @@ import pandas as pd
 from sbeh_yield import columns
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.design import Design, load_design
+from sbeh_yield.bounds import check_budget_results
+from sbeh_yield.budgets import energy, sizing
+from sbeh_yield.harvest import axles as hv
+from sbeh_yield.harvest.constants import DRIVES
 
 #: The steps in order, each a method of :class:`ModelChain`.
 STEPS = ("harvest", "budgets", "size")
@@ -35,7 +39,6 @@ TABLES = ("axles", "hourly", "daily", "classes", "sizing", "soc")
 
 def check_drive(drive: str) -> str:
     """``drive`` if it is one the kernel has, else a one-line InputError naming the parameter ``drive``."""
-    from sbeh_yield.harvest.constants import DRIVES  # not the kernel: numba loads while SUMO runs
 
     if drive not in DRIVES:
         raise InputError(f"unknown drive {drive!r} (known: {', '.join(DRIVES)})", field="drive")
@@ -91,7 +94,6 @@ class ModelChain:
                 source: str = "traffic axles") -> pd.DataFrame:
         """Per-axle harvest: the arrivals' columns, ``class_key`` (from ``crossings`` if the axles lack
         it), ``design``, and the kernel's results (state carried along each bump lane in time order)."""
-        from sbeh_yield.harvest import axles as hv
 
         has_class = "class_key" in axles.columns
         keep = list(AXLE_INPUT_COLUMNS)
@@ -120,11 +122,9 @@ class ModelChain:
     def budgets(self, harvested: pd.DataFrame, begin_s: float, end_s: float, *,
                 seeds: Iterable[int]) -> dict[str, pd.DataFrame]:
         """``hourly``, ``daily`` and ``classes`` energy budgets over ``[begin_s, end_s)`` [s]."""
-        from sbeh_yield.budgets import energy
 
         kw = dict(bumps=self.bumps, seeds=list(seeds))
         eff = self.efficiency()
-        from sbeh_yield.bounds import check_budget_results  # a defect raises before anything is written
 
         return {"hourly": check_budget_results(energy.hourly_budget(harvested, begin_s, end_s, eff, **kw)),
                 "daily": check_budget_results(energy.daily_budget(harvested, begin_s, end_s, eff, **kw)),
@@ -133,7 +133,6 @@ class ModelChain:
     # --- step 3 --------------------------------------------------------------------------------
     def size(self, hourly: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
         """Device sizing verdicts and state-of-charge traces from an hourly budget."""
-        from sbeh_yield.budgets import sizing
 
         devices, battery = self.devices, self.battery
         if devices is None or battery is None:

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 from typing import Iterable
 
 from sbeh_yield.errors import InputError
+from sbeh_yield.paths import repo_dir
 
 DTYPES = ("int64", "float64", "string", "bool")
 
@@ -531,7 +532,6 @@ def update_readme(text: str) -> str:
 def _main(argv: list[str] | None = None) -> int:
     import argparse
 
-    from sbeh_yield.paths import repo_dir
 
     p = argparse.ArgumentParser(prog="python -m sbeh_yield.columns", description="the column registry")
     p.add_argument("--readme", action="store_true", help="rewrite the README's report tables from the registry")

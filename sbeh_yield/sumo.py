@@ -9,6 +9,7 @@ from __future__ import annotations
 import os
 import shutil
 from pathlib import Path
+from sbeh_yield import cache
 
 
 def sumo_home() -> Path:
@@ -32,8 +33,7 @@ def sumo_binary(name: str) -> str:
 
 def cache_root() -> Path:
     """Cache folder: ``$SBEH_YIELD_CACHE`` or ``~/.cache/sbeh-yield``; a temporary folder (with one
-    warning) when that cannot be created or written (:func:`sbeh_yield.traffic.cache.root`)."""
-    from sbeh_yield.traffic import cache
+    warning) when that cannot be created or written (:func:`sbeh_yield.cache.root`)."""
 
     return cache.root()
 

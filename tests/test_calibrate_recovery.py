@@ -10,7 +10,6 @@ import pandas as pd
 import pytest
 import tomli_w
 
-from sbeh_yield.cli.crossing import axle_parameters
 from sbeh_yield.cli.main import main
 from sbeh_yield.harvest.axles import crossing_trace
 from sbeh_yield.inputs.design import design_path, load_design
@@ -118,8 +117,15 @@ def test_crossing_trace_signals_are_the_calibration_model(tmp_path, drive):
 
 @pytest.mark.parametrize("tire", [None, "point", "enveloping"])
 def test_both_commands_build_the_same_axle(tire):
+    from sbeh_yield.cli import crossing
+    from sbeh_yield.studies import validation
+
+    # one builder for crossing, calibrate and validate (harvest.axles.axle_for_load)
+    assert crossing.axle_for_load is cal.axle_for_load
+    assert validation.axle_for_load is cal.axle_for_load
     for name in sorted(p.stem for p in (data_dir() / "vehicles").glob("*.toml")):
-        assert cal.axle_for_load(name, None, tire=tire) == axle_parameters(name, None, tire)
+        axle = cal.axle_for_load(name, None, tire=tire)
+        assert (axle["contact_length_m"] == 0.0) == (tire == "point" or (tire is None and axle["contact_length_m"] == 0.0))
 
 
 @pytest.mark.parametrize("name,tire", [("generator_inertia_kg_m2", None), ("generator_inertia_kg_m2", "enveloping"),

@@ -13,7 +13,7 @@ import pytest
 from sbeh_yield.budgets.sizing import Battery
 from sbeh_yield.errors import InputError
 from sbeh_yield.paths import data_dir
-from sbeh_yield.studies import economics as ec
+from sbeh_yield.budgets import economics as ec
 
 REPO = Path(__file__).resolve().parents[1]
 

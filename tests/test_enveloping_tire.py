@@ -15,6 +15,7 @@ from sbeh_yield.harvest.axles import model_params
 from sbeh_yield.harvest.tire import contact_length_m
 from sbeh_yield.inputs.design import load_design
 from sbeh_yield.inputs.vehicles import load_axle_model
+from sbeh_yield.harvest.layout import design_params
 from test_kernel_physics import (AXLES, DRIVES, SPEEDS_KMH, _check_physical, _Design, bump_stream, kernel_streams,
                                  ledger_residual)
 
@@ -54,7 +55,7 @@ CASES = _cases()
 @lru_cache(maxsize=None)
 def kernel_results() -> dict:
     names = list(CASES)
-    return dict(zip(names, kernel_streams([(DESIGN.kernel_params(), *CASES[n]) for n in names])))
+    return dict(zip(names, kernel_streams([(design_params(DESIGN), *CASES[n]) for n in names])))
 
 
 @lru_cache(maxsize=None)
@@ -90,7 +91,7 @@ def _kernel_patch_forces(t, xb, yu, a: dict, v: float):
     c = np.zeros(K.N_CONST)
     ap = np.array([a["sprung_mass_kg"], a["unsprung_mass_kg"], a["suspension_stiffness_n_per_m"],
                    a["suspension_damping_ns_per_m"], a["tire_stiffness_n_per_m"], a["contact_length_m"]])
-    K._constants(DESIGN.kernel_params(), ap, v, c)
+    K._constants(design_params(DESIGN), ap, v, c)
     return K._patch_forces(t, xb, yu, c)
 
 
@@ -141,8 +142,8 @@ def test_short_patch_tends_to_the_point_follower(drive, kmh):
     """The limit holds: a 2 mm patch harvests what the point follower does (within 1 %)."""
     a = AXLES["paper-sedan"]
     v = kmh / 3.6
-    (point, short), = [kernel_streams([(DESIGN.kernel_params(), drive, [(0.0, v, a)]),
-                                       (DESIGN.kernel_params(), drive, [(0.0, v, dict(a, contact_length_m=0.002))])])]
+    (point, short), = [kernel_streams([(design_params(DESIGN), drive, [(0.0, v, a)]),
+                                       (design_params(DESIGN), drive, [(0.0, v, dict(a, contact_length_m=0.002))])])]
     assert short[0]["energy_j"] == pytest.approx(point[0]["energy_j"], rel=0.01)
     assert short[0]["tire_work_j"] == pytest.approx(point[0]["tire_work_j"], rel=0.01)
 
@@ -150,8 +151,8 @@ def test_short_patch_tends_to_the_point_follower(drive, kmh):
 def test_enveloping_tire_softens_the_paper_sedan_at_low_speed():
     """What the patch changes on the paper's axle: less energy and a lower peak at 2 km/h."""
     v = 2.0 / 3.6
-    (point, env), = [kernel_streams([(DESIGN.kernel_params(), "mmr", [(0.0, v, AXLES["paper-sedan"])]),
-                                     (DESIGN.kernel_params(), "mmr", [(0.0, v, ENV["paper-sedan"])])])]
+    (point, env), = [kernel_streams([(design_params(DESIGN), "mmr", [(0.0, v, AXLES["paper-sedan"])]),
+                                     (design_params(DESIGN), "mmr", [(0.0, v, ENV["paper-sedan"])])])]
     assert 0.15 < ENV["paper-sedan"]["contact_length_m"] < 0.25
     assert env[0]["energy_j"] < 0.6 * point[0]["energy_j"]
     assert env[0]["peak_power_w"] < 0.5 * point[0]["peak_power_w"]

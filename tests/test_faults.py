@@ -28,7 +28,8 @@ from sbeh_yield.inputs.validate import MAX_SEED, check_seed
 
 SEED_LIMIT = MAX_SEED + 1
 from sbeh_yield.paths import data_dir, repo_dir
-from sbeh_yield.traffic import cache, netprep
+from sbeh_yield import cache
+from sbeh_yield.traffic import netprep
 
 CAMPUS = repo_dir() / "scenarios" / "campus"
 BEGIN_S, END_S = 25200.0, 25800.0  # 07:00-07:10

@@ -19,7 +19,7 @@ import browser
 from sbeh_yield.budgets.energy import class_budget, daily_budget, hourly_budget
 from sbeh_yield.budgets.sizing import Battery, Device, size_devices
 from sbeh_yield.output.html import SECTIONS, num, render_report
-from sbeh_yield.studies import economics as ec
+from sbeh_yield.budgets import economics as ec
 
 REPO = Path(__file__).resolve().parents[1]
 ODD = '<b>&"gate"#1'            # an id with markup, an ampersand, quotes and a hash

@@ -17,6 +17,7 @@ from sbeh_yield.inputs.design import load_design
 from sbeh_yield.paths import data_dir
 
 from sbeh_yield.harvest.axles import DEFAULT_STEP_PER_OMEGA
+from sbeh_yield.harvest.layout import design_params
 
 STEP = DEFAULT_STEP_PER_OMEGA  # the kernel as the product runs it
 DESIGN = load_design("paper-prototype")
@@ -91,7 +92,7 @@ def kernel_streams(streams: list[tuple[np.ndarray, str, list]]) -> list[list[dic
 @lru_cache(maxsize=None)
 def kernel_results() -> dict[str, list[dict]]:
     names = list(CASES)
-    res = kernel_streams([(DESIGN.kernel_params(), *CASES[n]) for n in names])
+    res = kernel_streams([(design_params(DESIGN), *CASES[n]) for n in names])
     return dict(zip(names, res))
 
 
@@ -148,7 +149,7 @@ def test_grid_spans_the_regimes():
 def test_batched_bumps_equal_single_bumps():
     """Bumps are independent: one call with every stream gives what each stream gives alone."""
     for name in ("mmr-tandem-10kmh", "rigid-two-cars-10kmh", "mmr-motorcycle-2kmh"):
-        (alone,) = kernel_streams([(DESIGN.kernel_params(), *CASES[name])])
+        (alone,) = kernel_streams([(design_params(DESIGN), *CASES[name])])
         for a, b in zip(alone, kernel_results()[name]):
             assert a == b
 
@@ -156,7 +157,7 @@ def test_batched_bumps_equal_single_bumps():
 # ------------------------------------------------------------------ the paper's claims
 def _paper(drive: str, kmh: float) -> tuple[dict, dict]:
     v = kmh / 3.6
-    (k,) = kernel_streams([(DESIGN.kernel_params(), drive, [(0.0, v, PAPER_AXLE)])])[0]
+    (k,) = kernel_streams([(design_params(DESIGN), drive, [(0.0, v, PAPER_AXLE)])])[0]
     (r,) = ref.reference_stream(DESIGN, drive, [(0.0, v, PAPER_AXLE)])
     return k, r
 
@@ -207,7 +208,7 @@ def test_kernel_body_rings_at_the_body_mode():
     """The kernel's body, left on a fixed road after a step input, rings at the axle's damped
     body frequency. The kernel stops the vehicle once the tire is past L, so a long flat top
     (5 m; the cover sits on its lower stop, a fixed road) gives the free ringing to observe."""
-    p = DESIGN.kernel_params()
+    p = design_params(DESIGN)
     p[K.D_L2] = 5.0
     v = 2.0 / 3.6
     out, tr = K.trace_stream(p, True, np.array([0.0]), np.array([v]), axle_row(PAPER_AXLE)[None, :], STEP, 200000)

@@ -1,4 +1,5 @@
-"""The package's shape: no import cycles, studies never import the orchestrator, one registry for columns."""
+"""The package's shape: imports go down the data path, no import cycles, lazy imports only at the
+heavy boundaries, studies never import the orchestrator, one registry for columns."""
 
 from __future__ import annotations
 
@@ -76,6 +77,92 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
         if v not in index:
             visit(v)
     return out
+
+
+#: The data path, bottom to top (README, Architecture): a module may import its own layer and the
+#: layers below it, never one above.
+LAYERS = ("ground", "inputs", "traffic", "harvest", "budgets", "chain", "output", "studies", "results",
+          "batch", "api", "cli")
+#: Modules of the ground layer: errors, files, hashes, the cache, bounds and the column registry.
+GROUND = {"errors", "paths", "hashing", "io", "cache", "bounds", "columns", "startup", "sumo"}
+#: Libraries worth loading only where they are used (compile or start-up cost, optional extras).
+HEAVY = ("numba", "libsumo", "traci", "matplotlib", "scipy", "dask", "distributed", "pvlib")
+
+
+def _layer(module: str) -> int | None:
+    parts = module.split(".")
+    if len(parts) == 1 or parts[1] == "__main__":
+        return None  # the package's facade (__init__: the version and the API) and ``python -m``
+    return 0 if parts[1] in GROUND else LAYERS.index(parts[1])
+
+
+def _imports_by_place() -> tuple[dict[str, set[str]], dict[str, set[str]], set[str]]:
+    """Module -> package modules imported at its top; module -> those imported inside functions;
+    the modules that load a heavy library at their top (or through a module that does)."""
+    modules = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
+    top = {m: set() for m in modules}
+    inner = {m: set() for m in modules}
+    heavy = set()
+
+    def targets(node, name, path):
+        package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
+        if isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                base = ".".join(package.split(".")[: len(package.split(".")) - node.level + 1] + ([base] if base else []))
+            found = [f"{base}.{a.name}" for a in node.names if f"{base}.{a.name}" in modules]
+            names = found + ([base] if len(found) < len(node.names) else [])
+            external = [] if node.level else [(node.module or "").split(".")[0]]
+        else:
+            names = [a.name for a in node.names]
+            external = [a.name.split(".")[0] for a in node.names]
+        out = set()
+        for t in names:
+            while t and t not in modules:
+                t = t.rsplit(".", 1)[0] if "." in t else ""
+            if t and t != name:
+                out.add(t)
+        return out, external
+
+    for name, path in modules.items():
+        def walk(node, in_function):
+            for child in ast.iter_child_nodes(node):
+                if isinstance(child, (ast.Import, ast.ImportFrom)):
+                    if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.dump(node.test):
+                        continue
+                    found, external = targets(child, name, path)
+                    (inner if in_function else top)[name].update(found)
+                    if not in_function and any(e in HEAVY for e in external):
+                        heavy.add(name)
+                walk(child, in_function or isinstance(child, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)))
+        walk(ast.parse(path.read_text()), False)
+    grew = True
+    while grew:
+        grew = False
+        for m, deps in top.items():
+            if m not in heavy and deps & heavy:
+                heavy.add(m)
+                grew = True
+    return top, inner, heavy
+
+
+def test_imports_go_down_the_data_path():
+    top, inner, _ = _imports_by_place()
+    upward = sorted(f"{m} -> {d}" for m in top for d in top[m] | inner[m]
+                    if _layer(m) is not None and _layer(d) is not None and _layer(d) > _layer(m))
+    assert upward == []
+
+
+def test_every_subpackage_has_a_layer():
+    subpackages = {p.parent.name for p in PACKAGE.glob("*/__init__.py")}
+    assert subpackages == set(LAYERS) - {"ground", "chain", "results", "api"}
+    assert {p.stem for p in PACKAGE.glob("*.py")} - {"__init__", "__main__"} == GROUND | {"chain", "results", "api"}
+
+
+def test_lazy_imports_only_at_the_heavy_boundaries():
+    _, inner, heavy = _imports_by_place()
+    light = sorted(f"{m} -> {d}" for m, deps in inner.items() for d in deps if d not in heavy)
+    assert light == [], "import these at the top of the module: they load nothing heavy"
 
 
 def test_only_the_version_is_taken_from_the_package_itself():

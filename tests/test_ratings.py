@@ -20,6 +20,7 @@ from sbeh_yield.harvest.axles import AXLE_PARAM_COLUMNS, CLIPPED_COLUMNS, harves
 from sbeh_yield.inputs.design import load_design
 from sbeh_yield.inputs.vehicles import load_axle_model
 from sbeh_yield.paths import data_dir
+from sbeh_yield.harvest.layout import design_params
 from test_kernel_physics import axle_row
 
 DEPLOYED = load_design("deployed-urban")
@@ -43,7 +44,7 @@ def _axle(model: str, load_kg: float, tire: str) -> dict:
 
 
 def _kernel(design, drive, arrivals) -> list[dict]:
-    out = K.simulate_streams(np.array([0, len(arrivals)]), design.kernel_params()[None, :], np.array([drive == "mmr"]),
+    out = K.simulate_streams(np.array([0, len(arrivals)]), design_params(design)[None, :], np.array([drive == "mmr"]),
                              np.array([a[0] for a in arrivals]), np.array([a[1] for a in arrivals]),
                              np.array([axle_row(a[2]) for a in arrivals]), 0.3)
     return [dict(zip(K.OUTPUT_NAMES, row)) for row in out]
@@ -186,7 +187,7 @@ def test_closed_form_coasting_chain_equals_quadrature(w1, dt):
         hv = ref.Harvester.from_design(design, "mmr")
         run = ref.AxleRun(hv, None, 1.0, 0.0)
         c = np.zeros(K.N_CONST)
-        K._constants(design.kernel_params(), np.array([1000.0, 100.0, 1e5, 1e4, 1e6, 0.0]), 1.0, c)
+        K._constants(design_params(design), np.array([1000.0, 100.0, 1e5, 1e4, 1e6, 0.0]), 1.0, c)
         tau = design.equivalent_mass_kg / hv.Cb
         w2 = 0.0 if math.isinf(dt) else w1 * math.exp(-dt / tau)
         clip, power, cutin = K._coast_chain(w1, w2, tau, c)

@@ -42,6 +42,8 @@ from sbeh_yield.inputs.scenario import Scenario, load_scenario
 from sbeh_yield.inputs.validate import check_period, check_seed_count
 from sbeh_yield.output.parquet import write_parquet
 from sbeh_yield.results import RunResult
+from sbeh_yield.traffic.driver import fork_is_safe
+from sbeh_yield.traffic.layer import run_traffic
 
 #: The traffic tables a unit keeps in the store before its harvest.
 TRAFFIC_PARTS = ("crossings", "axles")
@@ -61,7 +63,6 @@ def fork_sumo(runner, n_units: int, period_s: float, *, fork_safe: Callable[[], 
     (``fork_safe()``, default :func:`sbeh_yield.traffic.driver.fork_is_safe`) and the period has
     work to overlap (:data:`FORK_MIN_PERIOD_S`); else SUMO steps in the process that runs the unit.
     """
-    from sbeh_yield.traffic.driver import fork_is_safe
 
     runs_here = getattr(runner, "runs_here", lambda n: False)(n_units)
     return (runs_here and eng.cores() >= 2 and period_s >= FORK_MIN_PERIOD_S
@@ -143,7 +144,6 @@ def _traffic(unit, scenario, day_type, progress, traffic_store, fork: bool, whil
              ) -> tuple[pd.DataFrame, pd.DataFrame, dict]:
     """The unit's crossings and axles: from the traffic store, or SUMO (then kept there;
     ``fork``, ``while_waiting``: see :func:`sbeh_yield.traffic.layer.run_traffic`)."""
-    from sbeh_yield.traffic.layer import run_traffic
 
     folder = None if traffic_store is None else Path(traffic_store) / "traffic" / traffic_key(unit, scenario, day_type)
     if folder is not None and (folder / "stats.json").is_file():

@@ -19,6 +19,7 @@ import pandas as pd
 
 from sbeh_yield.batch.units import Unit
 from sbeh_yield.output.parquet import write_parquet
+from sbeh_yield.output.reports import recover
 
 #: The tables of one unit, each a Parquet file in its store folder.
 PARTS = ("crossings", "axles", "hourly", "daily", "classes", "sizing", "soc", "losses")
@@ -34,7 +35,6 @@ class UnitStore:
     def clean(self) -> None:
         """Remove the ``.part`` folders that runs no longer alive left behind (unit folders and
         the kept traffic tables, ``traffic/``)."""
-        from sbeh_yield.output.reports import recover
 
         recover(self.root)
         recover(self.root / "traffic")

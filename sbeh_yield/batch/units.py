@@ -3,7 +3,7 @@
 A unit's **key** is a SHA-256 over everything its result depends on: the bytes of every input
 file (network, the day type's routes, additionals, SUMO configuration, bumps, designs, vehicle
 data, devices), the digest of the prepared network and route files SUMO runs on (verified cache
-entries, :mod:`sbeh_yield.traffic.cache`), the scenario settings, the unit's own values, the
+entries, :mod:`sbeh_yield.cache`), the scenario settings, the unit's own values, the
 package version, the SUMO release and the package's source code. The same key means the same
 result; a worker that ran on other prepared files than its key names is an error
 (:func:`sbeh_yield.batch.engine.execute`).
@@ -18,6 +18,11 @@ from typing import Iterable
 
 from sbeh_yield import __version__
 from sbeh_yield.hashing import code_digest, file_digest, sumo_release, text_digest
+from sbeh_yield.inputs.daytypes import input_files
+from sbeh_yield.inputs.design import design_path
+from sbeh_yield.inputs.validate import check_seed
+from sbeh_yield.paths import data_dir
+from sbeh_yield.traffic import netprep
 
 #: Bump when a unit's result changes for reasons the key does not see.
 STORE_VERSION = "1"
@@ -45,9 +50,6 @@ class Unit:
 
 def unit_inputs(unit: Unit, scenario, day_type) -> dict[str, str]:
     """``{file path: sha256}`` of every file the unit reads."""
-    from sbeh_yield.inputs.daytypes import input_files
-    from sbeh_yield.inputs.design import design_path
-    from sbeh_yield.paths import data_dir
 
     names = {unit.design} if unit.design is not None else set(scenario.bumps["design"])
     files = [*input_files(scenario, day_type), *sorted(design_path(n) for n in names),
@@ -80,7 +82,6 @@ def prepared_digest(scenario, day_type) -> str:
     """Digest of the prepared (bump-split) network and route files a day type runs on."""
     import dataclasses
 
-    from sbeh_yield.traffic import netprep
 
     sc = scenario if day_type.route_files is None else dataclasses.replace(
         scenario, route_files=day_type.route_files)
@@ -90,7 +91,6 @@ def prepared_digest(scenario, day_type) -> str:
 def plan_units(scenario, day_types: Iterable, seeds: Iterable[int], designs: Iterable[str | None],
                drive: str, begin_s: float, end_s: float) -> list[Unit]:
     """Every unit of a batch, keyed, in (design, day type, seed) order (a repeated one once)."""
-    from sbeh_yield.inputs.validate import check_seed
 
     out: dict[str, Unit] = {}
     day_types = list(day_types)

@@ -26,6 +26,7 @@ from sbeh_yield.budgets import exceedance as ex
 from sbeh_yield.budgets import losses as lo
 from sbeh_yield.budgets import profiles as pr
 from sbeh_yield.budgets import seasons as se
+from sbeh_yield.budgets.sizing import load_devices
 
 log = logging.getLogger(__name__)
 
@@ -59,7 +60,6 @@ def assess(axles: pd.DataFrame, hourly: pd.DataFrame, daily: pd.DataFrame, *, be
         a design it lacks is re-harvested here.
     losses : the ``losses`` table made elsewhere (:func:`batch_losses`); None: made here.
     """
-    from sbeh_yield.budgets.sizing import load_devices
 
     notes: list[str] = []
     if not has_yield(axles, daily):
@@ -145,7 +145,6 @@ def _losses(axles: pd.DataFrame, hourly: pd.DataFrame, devices, battery) -> pd.D
 def unit_losses(axles: pd.DataFrame, hourly: pd.DataFrame, devices=None, battery=None) -> pd.DataFrame:
     """The loss waterfall of one unit of a batch (one seed, day type and design choice; tables with
     ``seed``, ``day_type`` and ``design``), its rows labelled ``design, seed, day_type``."""
-    from sbeh_yield.budgets.sizing import load_devices
 
     if devices is None or battery is None:
         dev0, bat0 = load_devices()

@@ -75,8 +75,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-from dataclasses import dataclass, field
-from pathlib import Path
 from typing import Iterable, Mapping
 
 import numpy as np
@@ -84,8 +82,11 @@ import pandas as pd
 
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.design import Design, load_design
-from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
-from sbeh_yield.paths import data_dir
+from sbeh_yield.harvest.layout import design_params
+from sbeh_yield.harvest.axles import AXLE_PARAM_COLUMNS, CONTACT_LENGTH_COLUMN, harvest, model_params
+from sbeh_yield.inputs.vehicles import load_axle_model
+from sbeh_yield.inputs.uncertainty import (DESIGN_FLOATS, MODEL_FORM_KEYS, MODEL_FORM_SWITCHES,  # noqa: F401 (the
+                                          SCALAR_KEYS, Uncertainty, load_uncertainty, parse_uncertainty)  # inputs)
 
 #: Probabilities of exceedance reported [%].
 EXCEEDANCE_LEVELS = (50, 75, 90, 99)
@@ -96,15 +97,8 @@ ONE_SAMPLE_RANDOMNESS_PCT = 10.0
 #: Sources in the order they are reported.
 SOURCES = ("traffic_randomness", "demand", "vehicle_mix", "vehicle_mass", "speed", "model",
            "model_form", "interannual")
-#: Model-form switches of an ``[uncertainty.model_form]`` table ("alternative" or "off") and its
-#: one percentage, the default model's error against the measurements.
-MODEL_FORM_SWITCHES = ("tire_model", "readings", "converter_buffer")
-MODEL_FORM_KEYS = (*MODEL_FORM_SWITCHES, "validation_pct")
 #: Standard uncertainty of "switching the model": U uniform on [0, 1] (GUM 4.3.7), 1 / sqrt(12).
 SWITCH_U = 1.0 / math.sqrt(12.0)
-#: Scalar keys of an ``[uncertainty]`` table [%].
-SCALAR_KEYS = ("traffic_randomness_pct", "demand_pct", "vehicle_mix_pct", "vehicle_mass_pct",
-               "speed_pct", "interannual_pct")
 #: Gross vehicle mass above which a vehicle counts as heavy [kg] (EU M1/N1 limit, 3.5 t).
 HEAVY_VEHICLE_MASS_KG = 3500.0
 DAYS_PER_YEAR = 365.0
@@ -116,121 +110,6 @@ TRAFFIC_PARAMETERS = {"speed_mps": "speed", "axle_load_kg": "vehicle_mass"}
 ELASTICITY_OF = {"energy_wh": "elasticity_energy", "energy_load_wh": "elasticity_load",
                  "energy_delivered_wh": "elasticity_delivered"}
 
-
-# --- the uncertainty inputs ------------------------------------------------------------------
-
-@dataclass(frozen=True)
-class Uncertainty:
-    """Relative standard uncertainties (one sigma) of the inputs [%] and the Monte Carlo settings.
-
-    Attributes
-    ----------
-    demand_pct, vehicle_mix_pct, vehicle_mass_pct, speed_pct, interannual_pct : float
-        Uncertainty of the count, the heavy-vehicle share, the axle loads, the crossing speed,
-        one year's traffic against the long-term mean [%].
-    traffic_randomness_pct : float or None
-        Daily spread of energy from traffic randomness [%]; None: measured from the seeds.
-    model_pct : mapping
-        Design parameter (a :class:`~sbeh_yield.inputs.design.Design` field) -> uncertainty [%].
-    model_form : mapping
-        ``tire_model``, ``readings``, ``converter_buffer`` -> ``"alternative"`` or ``"off"``;
-        ``validation_pct`` -> the default model's error against the measurements [%].
-    samples, seed : int
-        Monte Carlo draws and the seed of their generator.
-    origin : mapping
-        Key -> file the value came from (``"uncertainty.demand_pct" -> path``).
-    """
-
-    demand_pct: float
-    vehicle_mix_pct: float
-    vehicle_mass_pct: float
-    speed_pct: float
-    interannual_pct: float
-    traffic_randomness_pct: float | None = None
-    model_pct: Mapping[str, float] = field(default_factory=dict)
-    model_form: Mapping[str, object] = field(default_factory=dict)
-    samples: int = 20000
-    seed: int = 0
-    origin: Mapping[str, str] = field(default_factory=dict)
-
-
-_DESIGN_FLOATS = tuple(f.name for f in dataclasses.fields(Design)
-                       if f.type in ("float", float))
-
-
-def _pct(table: dict, key: str, file, where: str) -> float:
-    v = number(table, key, file=file, where=where)
-    if not 0.0 <= v <= 100.0:
-        raise InputError(f"must be a percentage between 0 and 100, got {table[key]!r}", file=file,
-                         field=f"{where}.{key}")
-    return v
-
-
-def parse_uncertainty(table: Mapping, *, file: str | Path, base: Uncertainty | None = None,
-                      where: str = "uncertainty") -> Uncertainty:
-    """An :class:`Uncertainty` from an ``[uncertainty]`` table, over ``base`` for missing keys.
-
-    Values are percentages in [0, 100]; anything else, an unknown key or a model parameter that
-    is not a design field is a one-line :class:`InputError` naming ``file`` and the field.
-    """
-    if not isinstance(table, Mapping):
-        raise InputError("expected a table", file=file, field=where)
-    check_keys(dict(table), [*SCALAR_KEYS, "model", "model_form"], file=file, where=where)
-    values = {} if base is None else dataclasses.asdict(base)
-    origin = dict(values.pop("origin", {}) or {})
-    values["model_pct"] = dict(values.get("model_pct", {}) or {})
-    values["model_form"] = dict(values.get("model_form", {}) or {})
-    for key in SCALAR_KEYS:
-        if key in table:
-            values[key] = _pct(dict(table), key, file, where)
-            origin[f"{where}.{key}"] = str(file)
-        elif key not in values and key != "traffic_randomness_pct":
-            raise InputError("missing value", file=file, field=f"{where}.{key}")
-    model = table.get("model", {})
-    if not isinstance(model, Mapping):
-        raise InputError("expected a table of design parameter = percent", file=file,
-                         field=f"{where}.model")
-    check_keys(dict(model), _DESIGN_FLOATS, file=file, where=f"{where}.model")
-    for key in model:
-        values["model_pct"][key] = _pct(dict(model), key, file, f"{where}.model")
-        origin[f"{where}.model.{key}"] = str(file)
-    form = table.get("model_form", {})
-    if not isinstance(form, Mapping):
-        raise InputError("expected a table", file=file, field=f"{where}.model_form")
-    check_keys(dict(form), MODEL_FORM_KEYS, file=file, where=f"{where}.model_form")
-    for key in form:
-        if key == "validation_pct":
-            values["model_form"][key] = _pct(dict(form), key, file, f"{where}.model_form")
-        elif form[key] in ("alternative", "off"):
-            values["model_form"][key] = form[key]
-        else:
-            raise InputError(f"must be \"alternative\" or \"off\", got {form[key]!r}", file=file,
-                             field=f"{where}.model_form.{key}")
-        origin[f"{where}.model_form.{key}"] = str(file)
-    return Uncertainty(**values, origin=origin)
-
-
-def load_uncertainty(path: str | Path | None = None) -> Uncertainty:
-    """The default budget of ``data/uncertainty.toml`` (or ``path``); every value needs a source."""
-    path = Path(path) if path is not None else data_dir() / "uncertainty.toml"
-    doc = load_toml(path)
-    check_keys(doc, ["uncertainty", "monte_carlo", "sources"], file=path)
-    sources = doc.get("sources", {})
-    u = parse_uncertainty(doc.get("uncertainty", {}), file=path)
-    for key in u.origin:
-        if not str(sources.get(key, "")).strip():
-            raise InputError("value has no source (add it to [sources])", file=path,
-                             field=f"sources.{key}")
-    mc = doc.get("monte_carlo", {})
-    check_keys(mc, ["samples", "seed"], file=path, where="monte_carlo")
-    samples = number(mc, "samples", file=path, where="monte_carlo", minimum=100, default=20000)
-    seed = number(mc, "seed", file=path, where="monte_carlo", minimum=0, default=0)
-    if samples != int(samples) or seed != int(seed):
-        raise InputError("must be an integer", file=path, field="monte_carlo")
-    return dataclasses.replace(u, samples=int(samples), seed=int(seed))
-
-
-# --- sensitivity by re-harvesting ------------------------------------------------------------
 
 def sample_vehicles(axles: pd.DataFrame, max_vehicles_per_bump: int | None, seed: int = 0,
                     bump_rank: Mapping[str, int] | None = None) -> pd.DataFrame:
@@ -316,7 +195,6 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
         ``elasticity_load`` (to the load), ``elasticity_delivered`` (after the power
         electronics) [-], and each of the three with ``_up`` and ``_down`` [-].
     """
-    from sbeh_yield.harvest.axles import harvest
 
     for col in ("bump_id", "vehicle_id", "time_s", "speed_mps", "axle_load_kg", "axle_model", "energy_j"):
         if col not in axles.columns:
@@ -351,7 +229,7 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
             ds = dict(by_name)
         designs_of_variant.append(ds)
         key = (param, step) if kind == "traffic" or param == "tire_model" else tuple(
-            float(f"{x:.12e}") for name in sorted(ds) for x in ds[name].kernel_params())
+            float(f"{x:.12e}") for name in sorted(ds) for x in design_params(ds[name]))
         representative.append(seen.setdefault(key, len(representative)))
     frames, variant_designs = [], {}
     for i in sorted(set(representative)):
@@ -445,8 +323,6 @@ def _model_forms(designs: Mapping[str, Design], model_form) -> dict:
 def _with_tire(frame: pd.DataFrame, other_tire: bool) -> pd.DataFrame:
     """The sample's axles as explicit kernel parameters: each axle model's own tire, or the other
     tire model (``other_tire``: the model-form alternative)."""
-    from sbeh_yield.harvest.axles import AXLE_PARAM_COLUMNS, CONTACT_LENGTH_COLUMN, model_params
-    from sbeh_yield.inputs.vehicles import load_axle_model
 
     out = frame.copy()
     params = np.zeros((len(frame), len(AXLE_PARAM_COLUMNS) + 1))
@@ -473,12 +349,12 @@ def _steps(rel_step, names: list[str]) -> dict[str, float]:
 
 def _parameters(designs: Mapping[str, Design], parameters) -> list[tuple[str, str]]:
     if parameters is None:
-        names = [p for p in _DESIGN_FLOATS if any(getattr(d, p) != 0.0 for d in designs.values())]
+        names = [p for p in DESIGN_FLOATS if any(getattr(d, p) != 0.0 for d in designs.values())]
     else:
         names = list(dict.fromkeys(parameters))
         for p in names:
-            if p not in _DESIGN_FLOATS:
-                raise InputError(f"not a design parameter (known: {', '.join(_DESIGN_FLOATS)})",
+            if p not in DESIGN_FLOATS:
+                raise InputError(f"not a design parameter (known: {', '.join(DESIGN_FLOATS)})",
                                  field=f"parameters.{p}")
     return [(p, "design") for p in names] + [(p, "traffic") for p in TRAFFIC_PARAMETERS]
 

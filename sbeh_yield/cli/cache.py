@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+from sbeh_yield import cache
 
 
 def register(sub) -> None:
@@ -18,7 +19,6 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from sbeh_yield.traffic import cache
 
     if args.clear:
         where = cache.root()

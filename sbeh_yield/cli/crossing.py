@@ -6,7 +6,14 @@ import json
 import math
 
 from sbeh_yield.errors import InputError
+from sbeh_yield.harvest.axles import axle_for_load
 from sbeh_yield.harvest.constants import DRIVES, TIRES
+from sbeh_yield import bounds
+from sbeh_yield.harvest.axles import CONTACT_LENGTH_COLUMN, crossing_trace
+from sbeh_yield.inputs.design import load_design
+from sbeh_yield.inputs.measured_trace import model_signals
+from sbeh_yield.output.parquet import write_parquet
+from sbeh_yield.output.plots_crossing import plot_crossing
 
 
 def register(sub) -> None:
@@ -27,46 +34,21 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
-def axle_parameters(name: str, load_kg: float | None, tire: str | None = None) -> dict[str, float]:
-    """The axle parameters of an axle model at ``load_kg`` (default: its reference load), the
-    suspension following the load by its spring type, with the contact length of ``tire``
-    (default: the model's own tire)."""
-    from sbeh_yield.harvest import kernel
-    from sbeh_yield.harvest.axles import AXLE_PARAM_COLUMNS, CONTACT_LENGTH_COLUMN, model_params
-    from sbeh_yield.inputs.vehicles import load_axle_model
-
-    m = load_axle_model(name)
-    if load_kg is None:
-        load_kg = m.sprung_mass_kg + m.unsprung_mass_kg
-    elif not math.isfinite(load_kg) or load_kg <= m.unsprung_mass_kg:
-        raise InputError(f"must exceed the unsprung mass {m.unsprung_mass_kg:g} kg, got {load_kg:g}",
-                         field="--axle-load-kg")
-    row = model_params(m, [load_kg], tire, source="--axle-load-kg")[0]
-    axle = {c: float(row[j]) for j, c in enumerate(AXLE_PARAM_COLUMNS)}
-    axle[CONTACT_LENGTH_COLUMN] = float(row[kernel.A_PATCH])
-    return axle
-
-
 def run(args) -> int:
     if not math.isfinite(args.speed_kmh) or args.speed_kmh <= 0:
         raise InputError(f"must be > 0, got {args.speed_kmh:g}", field="--speed-kmh")
-    from sbeh_yield.harvest.axles import CONTACT_LENGTH_COLUMN, crossing_trace
-    from sbeh_yield.inputs.design import load_design
-    from sbeh_yield.output.parquet import write_parquet
 
-    from sbeh_yield import bounds
 
     bounds.check("bump.crossing_speed_kmh", args.speed_kmh, field="--speed-kmh")
     if args.axle_load_kg is not None:
         bounds.check("vehicle.axle_load_kg", args.axle_load_kg, field="--axle-load-kg")
 
     design = load_design(args.design)
-    axle = axle_parameters(args.axle, args.axle_load_kg, args.tire)
+    axle = axle_for_load(args.axle, args.axle_load_kg, field="--axle-load-kg", tire=args.tire)
     tire = "enveloping" if axle[CONTACT_LENGTH_COLUMN] > 0 else "point"
     speed_mps = args.speed_kmh / 3.6
     results, trace = crossing_trace(design, axle, speed_mps, args.drive)
     if args.trace:
-        from sbeh_yield.inputs.measured_trace import model_signals
 
         # the measured signals, as the calibration defines them: the file is a calibration input as it is
         signals = model_signals(trace, design, args.drive)
@@ -75,11 +57,10 @@ def run(args) -> int:
                       provenance={"design": design.name, "axle": args.axle, "drive": args.drive, "tire": tire,
                                   "speed_mps": speed_mps, "axle_load_kg": args.axle_load_kg})
     if args.plot:
-        from sbeh_yield.output.plots_crossing import plot_crossing
 
         other = "rigid" if args.drive == "mmr" else "mmr"
         other_tire = "point" if tire == "enveloping" else "enveloping"
-        axle_other = axle_parameters(args.axle, args.axle_load_kg, other_tire)
+        axle_other = axle_for_load(args.axle, args.axle_load_kg, field="--axle-load-kg", tire=other_tire)
         traces = {(d, t): crossing_trace(design, a, speed_mps, d)[1]
                   for d in (args.drive, other) for t, a in ((tire, axle), (other_tire, axle_other))}
         plot_crossing(traces, args.plot, title=f"{args.axle} axle at {args.speed_kmh:g} km/h over {design.name}")

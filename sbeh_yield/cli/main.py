@@ -18,6 +18,7 @@ import sys
 import threading
 
 from sbeh_yield.errors import InputError
+from sbeh_yield import __version__
 
 #: The subcommands, each a module ``sbeh_yield.cli.<name>``.
 COMMANDS = ("run", "crossing", "traffic", "counts", "site", "sweep", "report", "osm", "calibrate", "cache", "validate")
@@ -29,7 +30,6 @@ FLAGS = {name: "--" + name.replace("_", "-") for name in (
 
 
 def _version() -> str:
-    from sbeh_yield import __version__
 
     return __version__
 

@@ -11,6 +11,9 @@ from pathlib import Path
 from sbeh_yield.errors import InputError
 from sbeh_yield.harvest.constants import DRIVES
 from sbeh_yield.inputs.validate import check_seed
+from sbeh_yield.output.reports import check_out, write_tables
+from sbeh_yield.studies.costs import bump_costs, trip_deltas
+from sbeh_yield.studies.siting import site_scenario, write_site_reports
 
 
 def register(sub) -> None:
@@ -72,8 +75,6 @@ def register_costs(sub) -> None:
 
 
 def run_costs(args) -> int:
-    from sbeh_yield.studies.costs import bump_costs, trip_deltas
-    from sbeh_yield.output.reports import check_out, write_tables
 
     for name in ("begin_s", "end_s"):
         v = getattr(args, name)
@@ -123,8 +124,6 @@ def _check(args) -> None:
 
 
 def run(args) -> int:
-    from sbeh_yield.output.reports import check_out
-    from sbeh_yield.studies.siting import site_scenario, write_site_reports
 
     _check(args)
     check_out(args.out, ["site_ranking.parquet", "site_candidates.parquet", "chosen_bumps.csv", "site_map.png",

@@ -7,6 +7,7 @@ arrival order and the cover and generator state carries from one to the next.
 
 from __future__ import annotations
 
+import math
 from typing import Mapping
 
 import numpy as np
@@ -17,11 +18,37 @@ from sbeh_yield.harvest import layout  # the kernel (numba) is imported where ax
 from sbeh_yield.inputs.design import Design, load_design
 from sbeh_yield.errors import InputError
 from sbeh_yield.harvest.constants import DEFAULT_STEP_PER_OMEGA, DRIVES, MIN_SPEED_MPS, TIRES  # noqa: F401 (re-exported)
+from sbeh_yield.harvest.layout import design_params
+from sbeh_yield.harvest.suspension import suspension_at_load
+from sbeh_yield.harvest.tire import contact_length_m
+from sbeh_yield.inputs.vehicles import load_axle_model
 
 AXLE_PARAM_COLUMNS = ("sprung_mass_kg", "unsprung_mass_kg", "suspension_stiffness_n_per_m",
                       "suspension_damping_ns_per_m", "tire_stiffness_n_per_m")
 CONTACT_LENGTH_COLUMN = "contact_length_m"
 """Optional explicit column: the tire's contact length [m]; 0 or absent is the point follower."""
+
+
+def axle_for_load(name: str, axle_load_kg: float | None, *, field: str = "axle_load_kg",
+                  tire: str | None = None) -> dict[str, float]:
+    """The axle parameters of axle model ``name`` at the static load [kg] (default: its reference
+    load): the sprung mass set by the load, the suspension following it by its spring type, and
+    the tire ``tire`` (default: the model's own; ``contact_length_m``, 0 for the point follower).
+    ``sbeh-yield crossing``, ``calibrate`` and ``validate`` all take an axle from here."""
+
+    m = load_axle_model(name)
+    if axle_load_kg is None:
+        axle_load_kg = m.sprung_mass_kg + m.unsprung_mass_kg
+    elif not (isinstance(axle_load_kg, (int, float)) and math.isfinite(axle_load_kg)) \
+            or axle_load_kg <= m.unsprung_mass_kg:
+        raise InputError(f"must exceed the unsprung mass {m.unsprung_mass_kg:g} kg of {name}, got {axle_load_kg!r}",
+                         field=field)
+    if tire is not None and tire not in TIRES:
+        raise InputError(f"unknown tire {tire!r} (known: {', '.join(TIRES)})", field="tire")
+    row = model_params(m, [float(axle_load_kg)], tire, source=field)[0]
+    axle = {c: float(row[j]) for j, c in enumerate(AXLE_PARAM_COLUMNS)}
+    axle[CONTACT_LENGTH_COLUMN] = float(row[layout.A_PATCH])
+    return axle
 
 
 def model_params(model, load_kg, tire: str | None = None, source: str = "axles") -> np.ndarray:
@@ -32,8 +59,6 @@ def model_params(model, load_kg, tire: str | None = None, source: str = "axles")
     (``tire=None``) or the one named, the enveloping tire's contact length from
     :func:`sbeh_yield.harvest.tire.contact_length_m` at the load.
     """
-    from sbeh_yield.harvest.suspension import suspension_at_load
-    from sbeh_yield.harvest.tire import contact_length_m
 
     load = np.atleast_1d(np.asarray(load_kg, dtype=float))
     params = np.zeros((len(load), layout.N_AXLE))
@@ -70,7 +95,6 @@ def _axle_params(axles: pd.DataFrame, source: str, tire: str | None = None) -> n
             if col not in axles.columns:
                 raise InputError(f"missing column (need axle_model and axle_load_kg, or {', '.join(AXLE_PARAM_COLUMNS)})",
                                  file=source, field=col)
-        from sbeh_yield.inputs.vehicles import load_axle_model
 
         load = _finite_column(axles, "axle_load_kg", source, positive=True)
         codes, names = pd.factorize(axles["axle_model"])
@@ -231,7 +255,7 @@ def harvest(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | None =
     offsets = np.concatenate([[0], np.cumsum(counts)]).astype(np.int64)
     first_rows = axles.iloc[order[offsets[:-1]]]
     design_idx, design_list = _design_rows(designs, first_rows, design_column)
-    table = np.stack([d.kernel_params() for d in design_list])
+    table = np.stack([design_params(d) for d in design_list])
     from sbeh_yield.harvest import kernel
 
     out_sorted = kernel.simulate_streams(offsets, np.ascontiguousarray(table[design_idx]),
@@ -316,7 +340,7 @@ def crossing_trace(design: Design, axle: Mapping[str, float], speed_mps: float, 
     from sbeh_yield.harvest import kernel
 
     params = np.array([[float(axle[c]) for c in AXLE_PARAM_COLUMNS] + [float(axle.get(CONTACT_LENGTH_COLUMN, 0.0))]])
-    out, trace = kernel.trace_stream(design.kernel_params(), drive == "mmr", np.zeros(1), np.array([speed_mps]),
+    out, trace = kernel.trace_stream(design_params(design), drive == "mmr", np.zeros(1), np.array([speed_mps]),
                                      params, float(step_per_omega), 200_000)
     results = dict(zip(layout.OUTPUT_NAMES, (float(x) for x in out[0])))
     results["bottomed_out"] = bool(out[0, layout.O_BOTTOMED] > 0.5)

@@ -5,6 +5,8 @@ outputs share these indices; this module lets the latter (the design's parameter
 empty harvest's result columns) run without importing numba.
 """
 
+import numpy as np
+
 # design parameter vector. The rated chain (docs/physics.md, Rated chain) is given as generator
 # speeds referred to the cover [m/s]: D_W_SPEED the generator's maximum shaft speed, D_W_VOLTAGE
 # the speed at which the bus voltage on the load line reaches the clamp's set point, D_W_CURRENT
@@ -33,3 +35,26 @@ OUTPUT_UNITS = ("J", "J", "W", "J", "J", "J", "J", "J", "", "m/s^2", "s", "m/s",
 
 
 __all__ = [n for n in dir() if n.isupper() and not n.startswith("_")]
+
+
+def design_params(design) -> np.ndarray:
+    """A :class:`~sbeh_yield.inputs.design.Design` as the kernel's parameter vector (the ``D_*`` indices)."""
+    p = np.zeros(N_DESIGN)
+    p[D_MB] = design.cover_mass_kg
+    p[D_KB] = design.spring_stiffness_n_per_m
+    p[D_FP] = design.preload_n
+    p[D_X] = design.stroke_m
+    p[D_ME] = design.equivalent_mass_kg
+    p[D_CE] = design.electrical_damping_ns_per_m
+    p[D_CM] = design.mechanical_damping_ns_per_m
+    p[D_L1] = design.ramp_length_m
+    p[D_L2] = design.top_length_m
+    p[D_H] = design.height_m
+    p[D_LOAD] = design.load_share
+    p[D_W_SPEED] = design.rated_speed_mps
+    p[D_W_VOLTAGE] = design.voltage_limit_speed_mps
+    p[D_W_CURRENT] = design.current_limit_speed_mps
+    p[D_P_MAX] = design.converter_max_power_w
+    p[D_CE_CLAMP] = design.clamp_damping_ns_per_m
+    p[D_W_CUTIN] = design.cut_in_speed_mps
+    return p

@@ -32,7 +32,7 @@ Every draw comes from ``numpy.random.default_rng`` seeded by a blake2b hash of
   (split) normal with median ``p50`` and standard deviations ``(p50 - p15) / z`` below and
   ``(p85 - p50) / z`` above, ``z = Phi^-1(0.85) = 1.0364``, which reproduces all three
   percentiles exactly. Both are truncated to speeds > 0 (inverse-CDF draw on the truncated
-  range) and floored at :data:`sbeh_yield.harvest.axles.MIN_SPEED_MPS`.
+  range) and floored at :data:`sbeh_yield.bounds.MIN_SPEED_MPS`.
 - ``crossing_speed_kmh``: without it the file's speeds are the speeds over the bump (counts
   taken at the bump). With it they are road speeds and drivers slow for the bump: each
   vehicle's speed is scaled by ``min(1, V / p85)`` of its row's distribution, i.e. the bump's
@@ -63,8 +63,11 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield import bounds
+from sbeh_yield.bounds import MIN_SPEED_MPS
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.validate import check_seed
+from sbeh_yield.inputs.csvtable import read_text
+from sbeh_yield.inputs.vehicles import axles_table, load_vehicle_classes
 
 #: Standstill gap between consecutive vehicles at the bump (SUMO's default ``minGap``) [m].
 MIN_GAP_M = 2.5
@@ -87,7 +90,6 @@ COUNT_COLUMNS = ("bump_id", "day", "hour", "class_key", "count", "speed_median_k
 
 def _rows(path: Path) -> tuple[list[str], list[tuple[int, list[str]]]]:
     """Header and (line number, cells) of the data rows; comments and blank lines skipped."""
-    from sbeh_yield.inputs.csvtable import read_text
 
     text = read_text(path)
     header, rows = None, []
@@ -204,7 +206,6 @@ def read_counts(path: str | Path, classes: Mapping | None = None) -> pd.DataFram
         ``speed_sd_low_kmh``, ``speed_sd_high_kmh`` [km/h] (NaN for rows with ``count`` 0 and no
         speeds) and ``line``, the row's line number in the file.
     """
-    from sbeh_yield.inputs.vehicles import load_vehicle_classes
 
     path = Path(path)
     classes = load_vehicle_classes() if classes is None else classes
@@ -349,8 +350,6 @@ def draw_crossings(counts: pd.DataFrame, seed: int, *, classes: Mapping | None =
         file's statistics), ``speed_mps`` (over the bump), ``length_m, vtype_mass_kg`` (NaN),
         sorted by bump and time.
     """
-    from sbeh_yield.harvest.axles import MIN_SPEED_MPS
-    from sbeh_yield.inputs.vehicles import load_vehicle_classes
 
     seed = check_seed(seed)
     classes = load_vehicle_classes() if classes is None else classes
@@ -414,7 +413,6 @@ def counts_axles(path: str | Path, *, seed: int = 1, crossing_speed_kmh: float |
     axle_index, offset_m, time_s, speed_mps, axle_load_kg, axle_model``), ready for
     :func:`sbeh_yield.harvest.axles.harvest`; ``crossings`` gains ``mass_kg`` and ``axle_count``.
     """
-    from sbeh_yield.inputs.vehicles import axles_table, load_vehicle_classes
 
     classes = load_vehicle_classes() if classes is None else classes
     counts = read_counts(path, classes)

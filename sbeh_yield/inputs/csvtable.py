@@ -16,6 +16,7 @@ from typing import Iterator
 import pandas as pd
 
 from sbeh_yield.errors import InputError
+from sbeh_yield.io import atomic_path
 
 #: Column holding each row's line number in the file (1-based).
 LINE = "_line"
@@ -89,7 +90,6 @@ def write_csv_table(df: pd.DataFrame, path: str | Path) -> Path:
     Text cells are quoted (an id starting with ``#`` is then not a comment line); numbers are
     written as Python's shortest round-trip form.
     """
-    from sbeh_yield.output.parquet import atomic_path
 
     path = Path(path)
     with atomic_path(path) as tmp:

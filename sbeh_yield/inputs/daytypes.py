@@ -32,6 +32,7 @@ from typing import Any, Sequence
 
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.tomlio import check_keys, number, resolve_path
+from sbeh_yield.inputs.sumocfg import read_sumocfg, write_config
 
 #: Name of the only day type of a scenario that names none.
 DEFAULT_NAME = "day"
@@ -155,7 +156,6 @@ def write_scaled_config(config: Path | None, scale: float, path: Path) -> Path:
     """A SUMO configuration with ``config``'s options (as SUMO runs them: ignored options left
     out, input files absolute; net, routes, additionals, period and seed are set on the command
     line) and its demand scaled by ``scale``."""
-    from sbeh_yield.inputs.sumocfg import read_sumocfg, write_config
 
     options = {} if config is None else read_sumocfg(config, warn=False).options
     return write_config(scaled_options(options, scale), path)

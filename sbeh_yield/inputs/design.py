@@ -15,6 +15,7 @@ import numpy as np
 from sbeh_yield.errors import InputError
 from sbeh_yield.paths import data_dir
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
+from sbeh_yield import bounds
 
 _SECTIONS = {
     "cover": ("mass_kg", "spring_stiffness_n_per_m", "preload_n", "stroke_m"),
@@ -202,30 +203,6 @@ class Design:
         """Cover natural frequency with the harvester engaged, paper eq. (1) [Hz]."""
         return math.sqrt(self.spring_stiffness_n_per_m / (self.cover_mass_kg + self.equivalent_mass_kg)) / (2 * math.pi)
 
-    def kernel_params(self) -> np.ndarray:
-        """The design as the kernel's parameter vector (see ``kernel.D_*`` indices)."""
-        from sbeh_yield.harvest import layout as k
-
-        p = np.zeros(k.N_DESIGN)
-        p[k.D_MB] = self.cover_mass_kg
-        p[k.D_KB] = self.spring_stiffness_n_per_m
-        p[k.D_FP] = self.preload_n
-        p[k.D_X] = self.stroke_m
-        p[k.D_ME] = self.equivalent_mass_kg
-        p[k.D_CE] = self.electrical_damping_ns_per_m
-        p[k.D_CM] = self.mechanical_damping_ns_per_m
-        p[k.D_L1] = self.ramp_length_m
-        p[k.D_L2] = self.top_length_m
-        p[k.D_H] = self.height_m
-        p[k.D_LOAD] = self.load_share
-        p[k.D_W_SPEED] = self.rated_speed_mps
-        p[k.D_W_VOLTAGE] = self.voltage_limit_speed_mps
-        p[k.D_W_CURRENT] = self.current_limit_speed_mps
-        p[k.D_P_MAX] = self.converter_max_power_w
-        p[k.D_CE_CLAMP] = self.clamp_damping_ns_per_m
-        p[k.D_W_CUTIN] = self.cut_in_speed_mps
-        return p
-
 
 def design_path(name_or_path: str | Path) -> Path:
     """A design name (``data/designs/<name>.toml``) or a path to a design file."""
@@ -273,7 +250,6 @@ def load_design(name_or_path: str | Path = "paper-prototype") -> Design:
     values["alternatives"] = _alternatives(raw, path)
     design = Design(name=path.stem, **values)
     _check_consistency(design, path)
-    from sbeh_yield import bounds
 
     bounds.check_design(design, raw, path)  # plausible ranges and the kernel's work cap
     return design
@@ -303,7 +279,6 @@ def _alternatives(raw: dict, path: Path) -> tuple:
         if not str(sources.get(f"alternatives.{name}", "")).strip():
             raise InputError("every alternative reading needs a source string", file=path,
                              field=f"sources.alternatives.{name}")
-        from sbeh_yield import bounds
 
         if name in bounds.BOUNDS:
             bounds.check(name, v, file=path, field=f"alternatives.{name}")

@@ -38,6 +38,8 @@ import pandas as pd
 
 from sbeh_yield import bounds
 from sbeh_yield.errors import InputError
+from sbeh_yield.inputs.csvtable import LINE, read_csv_table
+from sbeh_yield.inputs.tomlio import check_keys, load_toml
 
 #: One phase's share of the total power's peak over a crossing (balanced, sinusoidal, resistive).
 PHASE_PEAK_SHARE = 2.0 / 3.0
@@ -61,7 +63,6 @@ def read_observations(path: str | Path) -> pd.DataFrame:
     problem is an :class:`InputError` naming the file, the field and the row."""
     path = Path(path)
     if path.suffix.lower() == ".toml":
-        from sbeh_yield.inputs.tomlio import check_keys, load_toml
 
         doc = load_toml(path)
         check_keys(doc, ("description", "observation"), file=path)
@@ -73,7 +74,6 @@ def read_observations(path: str | Path) -> pd.DataFrame:
             check_keys(item, REQUIRED + OPTIONAL, file=path, where=f"observation[{k}]")
             raw.append((f"observation[{k}]", item))
     else:
-        from sbeh_yield.inputs.csvtable import LINE, read_csv_table
 
         table = read_csv_table(path)
         unknown = [c for c in table.columns if c != LINE and c not in REQUIRED + OPTIONAL]

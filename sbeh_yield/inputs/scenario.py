@@ -43,7 +43,9 @@ from typing import Any
 import pandas as pd
 
 from sbeh_yield import bounds
-from sbeh_yield.budgets import exceedance, profiles, seasons
+from sbeh_yield.inputs import hourly_profile as profiles
+from sbeh_yield.inputs import traffic_factors as seasons
+from sbeh_yield.inputs import uncertainty as exceedance
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs import daytypes
 from sbeh_yield.inputs.design import Design, load_design
@@ -52,6 +54,8 @@ from sbeh_yield.inputs.csvtable import LINE, read_csv_table
 from sbeh_yield.inputs.sumocfg import SumoConfig, read_sumocfg
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number, resolve_path
 from sbeh_yield.inputs.vehicles import check_vtypes
+from sbeh_yield.inputs.design import available_designs
+from sbeh_yield.paths import data_dir
 
 #: Footprint of the paper's trapezoid bump along the road, 2 l_1 + l_2 = 13.66 in [m]
 #: (Todaria et al. 2015, Fig. 2); two bumps on one lane closer than this overlap.
@@ -508,8 +512,6 @@ def _bump_row(r: dict, line: int, path: Path, net, settings, has_edge, has_geo, 
 
 def _bump_design(design: str, base: Path, path: Path, item: str) -> str:
     """A bump's design: a bundled name as it is, a file resolved against the scenario folder."""
-    from sbeh_yield.inputs.design import available_designs
-    from sbeh_yield.paths import data_dir
 
     if not design:
         raise InputError("empty design", file=path, field=item)

@@ -46,6 +46,8 @@ from pathlib import Path
 
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import text_digest
+from sbeh_yield import sumo as installed
+from sbeh_yield.io import atomic_path
 
 
 class SumoConfigWarning(UserWarning):
@@ -122,8 +124,6 @@ def sumo_template() -> tuple[dict[str, OptionSpec], dict[str, str]]:
     Returns ``({name: OptionSpec}, {synonym or name: name})``. Kept in the cache folder as
     JSON, keyed by the binary's path, size and modification time (0.05 s a run otherwise).
     """
-    from sbeh_yield import sumo as installed
-    from sbeh_yield.hashing import text_digest
 
     installed.sumo_home()
     binary = Path(installed.sumo_binary("sumo"))
@@ -137,8 +137,6 @@ def sumo_template() -> tuple[dict[str, OptionSpec], dict[str, str]]:
         pass
     specs, names = _saved_template(binary)
     try:
-        from sbeh_yield.output.parquet import atomic_path
-
         with atomic_path(kept) as tmp:
             tmp.write_text(json.dumps([{k: [v.type, v.section] for k, v in specs.items()}, names]))
     except OSError:  # the cache is only a shortcut
@@ -355,8 +353,6 @@ def write_config(options: dict[str, str], path: str | Path) -> Path:
 
     Written atomically; empty sections are left out (SUMO would read one as an option).
     """
-    from sbeh_yield.output.parquet import atomic_path
-
     path = Path(path)
     with atomic_path(path) as tmp:
         tmp.write_bytes(config_bytes(options))
@@ -385,7 +381,6 @@ def run_config(options: dict[str, str], cache_dir: Path | None = None) -> Path |
     """
     if not options:
         return None
-    from sbeh_yield import sumo as installed
 
     text = "\n".join(f"{k}={v}" for k, v in sorted(options.items()))
     path = (cache_dir or installed.cache_root()) / "sumocfg" / f"{text_digest(text)[:24]}.sumocfg"

@@ -9,6 +9,7 @@ import math
 import numbers
 
 from sbeh_yield.errors import InputError
+from sbeh_yield import bounds
 
 #: SUMO takes seeds as a C ``int``; numpy's generators take any non-negative integer.
 MAX_SEED = 2**31 - 1
@@ -32,7 +33,6 @@ def check_seed_count(n, field: str = "seeds") -> int:
 
 def _count(key: str, n: int, field: str) -> int:
     """``n`` if within the bound ``key`` (the memory and time it implies: :mod:`sbeh_yield.bounds`)."""
-    from sbeh_yield import bounds
 
     return int(bounds.check(key, int(n), field=field))
 
@@ -47,7 +47,6 @@ def check_period(begin_s, end_s) -> tuple[float, float]:
         out.append(float(v))
     if out[1] <= out[0]:
         raise InputError(f"end_s ({out[1]:g}) must be after begin_s ({out[0]:g})", field="end_s")
-    from sbeh_yield import bounds
 
     bounds.check_period(out[0], out[1], field="end_s - begin_s")  # at most a year (bounds.BOUNDS)
     return out[0], out[1]

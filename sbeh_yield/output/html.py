@@ -39,7 +39,7 @@ Tables read (all optional; columns named as the product writes them):
     :func:`sbeh_yield.inputs.location.network_geometry`: ``bump_id, x_m, y_m, lon_deg,
     lat_deg`` and ``road_id, point, x_m, y_m, lon_deg, lat_deg``.
 ``economics_bumps``, ``economics_devices``, ``economics_sensitivity``, ``economics_inputs``, ``irradiation``
-    :meth:`sbeh_yield.studies.economics.Assessment.tables`.
+    :meth:`sbeh_yield.budgets.economics.Assessment.tables`.
 
 The provenance mapping is what the Parquet reports carry (``scenario, seeds, design, drive,
 begin_s, end_s, day_types, config_hash, version, ...``); every key is listed in the last
@@ -60,7 +60,9 @@ import pandas as pd
 
 from sbeh_yield import __version__
 from sbeh_yield.output import report_figures as fig
-from sbeh_yield.output.parquet import atomic_path
+from sbeh_yield.io import atomic_path
+from sbeh_yield.budgets.economics import bump_energy
+from sbeh_yield.inputs.vehicles import default_tire
 
 #: Section order: (anchor, title).
 SECTIONS = [
@@ -167,7 +169,6 @@ class _Report:
 
     # shared numbers
     def _bump_energy(self) -> pd.DataFrame:
-        from sbeh_yield.studies.economics import bump_energy
 
         e = bump_energy(self.t["daily"])
         exc = self.t.get("exceedance")
@@ -522,7 +523,6 @@ LIMIT_NAMES = {"speed": "generator speed", "voltage": "converter voltage", "cuti
 
 
 def _default_tire() -> str:
-    from sbeh_yield.inputs.vehicles import default_tire
 
     return "point-follower" if default_tire() == "point" else "enveloping"
 

@@ -14,7 +14,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 from sbeh_yield.columns import require
-from sbeh_yield.output.parquet import atomic_path
+from sbeh_yield.io import atomic_path
 
 #: Vehicle classes in a fixed order, so that each keeps its colour from plot to plot.
 CLASS_ORDER = ["passenger_car", "suv", "van", "motorcycle", "bus", "coach", "rigid_truck",

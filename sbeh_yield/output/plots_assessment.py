@@ -15,7 +15,7 @@ from matplotlib.figure import Figure
 
 from sbeh_yield.budgets.losses import LOSS_TERMS, waterfall_steps
 from sbeh_yield.errors import InputError
-from sbeh_yield.output.parquet import atomic_path
+from sbeh_yield.io import atomic_path
 
 DPI = 120
 _LABELS = {

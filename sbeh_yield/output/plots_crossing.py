@@ -7,7 +7,7 @@ from typing import Mapping
 
 import pandas as pd
 
-from sbeh_yield.output.parquet import atomic_path
+from sbeh_yield.io import atomic_path
 
 
 def plot_crossing(traces: Mapping, path: str | Path, title: str = "") -> Path:

@@ -16,6 +16,10 @@ import pandas as pd
 
 from sbeh_yield.errors import InputError
 from sbeh_yield.output.parquet import read_provenance, read_units
+from sbeh_yield.budgets import economics as ec, losses as lo
+from sbeh_yield.budgets.assessment import monthly
+from sbeh_yield.budgets.profiles import daily_from_window
+from sbeh_yield.inputs.location import check_lonlat, network_geometry, site_lonlat
 
 #: Parquet reports the page uses (``daily`` is required) and the unit each known column must carry.
 REPORT_FILES = {
@@ -69,9 +73,6 @@ def page_tables(tables: Mapping[str, pd.DataFrame]) -> dict[str, pd.DataFrame]:
     scaled to 24 h; ``month_hour`` becomes ``monthly`` (kWh per average day of each month) and
     ``losses`` the energy left after each stage (the first device of the table, per bump).
     """
-    from sbeh_yield.budgets import losses as lo
-    from sbeh_yield.budgets.assessment import monthly
-    from sbeh_yield.budgets.profiles import daily_from_window
 
     out = {k: v for k, v in tables.items() if isinstance(v, pd.DataFrame)}
     window = out.pop("window", None)
@@ -116,15 +117,13 @@ def report_inputs(tables: Mapping[str, pd.DataFrame], provenance: Mapping, *, sc
     days_per_year : number or mapping day type -> days, optional
         How the simulated days make a year (default: the provenance's ``days_per_year`` of the
         day types run, else 365 days like the simulated ones); see
-        :func:`sbeh_yield.studies.economics.seed_years`.
+        :func:`sbeh_yield.budgets.economics.seed_years`.
 
     Returns
     -------
     tables, provenance, notes
         For :func:`sbeh_yield.output.html.render_report`.
     """
-    from sbeh_yield.inputs.location import check_lonlat, network_geometry, site_lonlat
-    from sbeh_yield.studies import economics as ec
 
     check_lonlat(latitude_deg, longitude_deg)
     costs = ec.load_costs(costs_path)

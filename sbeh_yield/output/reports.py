@@ -25,7 +25,9 @@ from typing import Callable, Iterable
 import pyarrow.parquet as pq
 
 from sbeh_yield.errors import InputError
-from sbeh_yield.output.parquet import atomic_path, write_parquet
+from sbeh_yield.io import atomic_path
+from sbeh_yield.output.parquet import write_parquet
+from sbeh_yield.output.report_inputs import report_inputs, result_tables
 
 MANIFEST = "sbeh-yield-reports.json"
 JOURNAL = ".sbeh-yield-commit.json"
@@ -155,7 +157,6 @@ def write_reports(result, out: str | Path, *, plots: bool = True, logs: dict[str
 def _page(result, folder: Path) -> Path:
     """``report.html``: the self-contained page of the result (:mod:`sbeh_yield.output.html`)."""
     from sbeh_yield.output.html import render_report
-    from sbeh_yield.output.report_inputs import report_inputs, result_tables
 
     tables, provenance, notes = report_inputs(result_tables(result), result.provenance,
                                               scenario=getattr(result, "scenario", None))

@@ -56,11 +56,12 @@ import pandas as pd
 
 from sbeh_yield.bounds import GRAVITY_MPS2
 from sbeh_yield.errors import InputError
-from sbeh_yield.harvest.axles import AXLE_PARAM_COLUMNS, DEFAULT_STEP_PER_OMEGA, DRIVES, TIRES, crossing_trace
+from sbeh_yield.harvest.axles import AXLE_PARAM_COLUMNS, DEFAULT_STEP_PER_OMEGA, DRIVES, TIRES, axle_for_load, crossing_trace
 from sbeh_yield.inputs.design import Design, design_path, load_design
 from sbeh_yield.inputs.measured_trace import (ALIASES, SIGNAL_UNITS, TIME_COLUMN, model_signals, noise_allowance,
                                              validate_trace)
 from sbeh_yield.inputs.tomlio import load_toml
+from sbeh_yield import __version__, bounds
 
 ARRIVAL = "arrival_time_s"
 CONFIDENCE = 0.95
@@ -482,7 +483,6 @@ def calibrate(trace: pd.DataFrame, design: str | Path, fit: str | Sequence[str],
         raise InputError(f"must be an integer 1-64, got {starts!r}", field="starts")
     if isinstance(bootstrap, bool) or not isinstance(bootstrap, int) or not 0 <= bootstrap <= 1000:
         raise InputError(f"must be an integer 0-1000, got {bootstrap!r}", field="bootstrap")
-    from sbeh_yield import bounds
 
     bounds.check("bump.crossing_speed_kmh", speed_mps * 3.6, field="speed_kmh")
     params = parse_fit(fit, field=fit_field)
@@ -936,7 +936,6 @@ def calibrated_toml(design: str | Path, fitted: Design, table: pd.DataFrame, par
     (a trace: ``speed_mps``, ``axle``, ``signals``; summary observations: their number)."""
     import tomli_w
 
-    from sbeh_yield import __version__
 
     path = design_path(design)
     raw = load_toml(path)
@@ -970,28 +969,3 @@ def calibrated_toml(design: str | Path, fitted: Design, table: pd.DataFrame, par
     header = (f"# Calibrated design: {path.name} with {fitted_names} fitted to {what}.\n"
               "# A ready --design file; the fit's intervals and correlations are in calibration.csv.\n")
     return header + tomli_w.dumps(raw)
-
-
-def axle_for_load(name: str, axle_load_kg: float | None, *, field: str = "axle_load_kg",
-                  tire: str | None = None) -> dict[str, float]:
-    """The axle parameters of axle model ``name`` at the static load [kg] (default: its reference
-    load): the sprung mass set by the load, the suspension following it by its spring type, and
-    the tire ``tire`` (default: the model's own; ``contact_length_m``, 0 for the point follower).
-    The same parameters as ``sbeh-yield crossing`` uses for that axle (a test holds them equal)."""
-    from sbeh_yield.harvest import kernel
-    from sbeh_yield.harvest.axles import CONTACT_LENGTH_COLUMN, model_params
-    from sbeh_yield.inputs.vehicles import load_axle_model
-
-    m = load_axle_model(name)
-    if axle_load_kg is None:
-        axle_load_kg = m.sprung_mass_kg + m.unsprung_mass_kg
-    elif not (isinstance(axle_load_kg, (int, float)) and math.isfinite(axle_load_kg)) \
-            or axle_load_kg <= m.unsprung_mass_kg:
-        raise InputError(f"must exceed the unsprung mass {m.unsprung_mass_kg:g} kg of {name}, got {axle_load_kg!r}",
-                         field=field)
-    if tire is not None and tire not in TIRES:
-        raise InputError(f"unknown tire {tire!r} (known: {', '.join(TIRES)})", field="tire")
-    row = model_params(m, [float(axle_load_kg)], tire, source=field)[0]
-    axle = {c: float(row[j]) for j, c in enumerate(AXLE_PARAM_COLUMNS)}
-    axle[CONTACT_LENGTH_COLUMN] = float(row[kernel.A_PATCH])
-    return axle

@@ -44,6 +44,12 @@ from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.validate import check_period, check_seed
 from sbeh_yield.paths import data_dir
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
+from sbeh_yield.chain import ModelChain, bump_designs
+from sbeh_yield.inputs import vehicles
+from sbeh_yield.inputs.scenario import Scenario, load_scenario, read_bumps
+from sbeh_yield.traffic import conservation, driver, layer as traffic
+from sbeh_yield.traffic.conservation import compare
+from sbeh_yield.traffic.layer import run_traffic
 
 #: Preload [N] that makes a harvester a fixed bump: no tire lifts the cover off its upper stop.
 FIXED_PRELOAD_N = 1e12
@@ -148,9 +154,6 @@ def simulate(scenario, prepared: netprep.Prepared, seed: int, *, begin_s: float 
     ``trips`` and stops once SUMO expects no more vehicles. ``stats`` holds SUMO's traffic
     accounting; ``sumo_log`` its warnings and errors.
     """
-    from sbeh_yield.traffic import driver
-    from sbeh_yield.traffic import layer as traffic
-    from sbeh_yield.inputs import vehicles
 
     begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
                               scenario.end_s if end_s is None else end_s)
@@ -264,7 +267,6 @@ def comfort(axles: pd.DataFrame, crossings: pd.DataFrame, designs: dict,
     ``harvested``: the axles already run through the harvester (saves one kernel pass).
     Returns ``bump_id``, ``body_peak_accel_mps2_mean``/``_p95`` and the ``fixed_`` twins.
     """
-    from sbeh_yield.chain import ModelChain
 
     live = ModelChain(designs, drive).harvest(axles, crossings) if harvested is None else harvested
     fixed = ModelChain(fixed_designs(designs), drive).harvest(axles, crossings)
@@ -284,7 +286,6 @@ def cost_table(base: SimOutput, bumped: SimOutput, bumps: pd.DataFrame, designs:
     ``bumped`` the real bumps; ``harvested`` the bumped run's axles through the harvester
     (default: computed here).
     """
-    from sbeh_yield.chain import ModelChain
 
     ids = list(bumps["bump_id"])
     if harvested is None:
@@ -342,9 +343,6 @@ def bump_costs(scenario_dir, *, seed: int | None = None, begin_s: float | None =
     drive : ``"mmr"`` or ``"rigid"``; design : one design for every bump (default: each own).
     bumps_file : a bump CSV replacing the scenario's bumps (same format as ``bumps.csv``).
     """
-    from sbeh_yield.chain import bump_designs
-    from sbeh_yield.inputs.scenario import Scenario, load_scenario
-    from sbeh_yield.traffic import conservation
 
     sc = scenario_dir if isinstance(scenario_dir, Scenario) else load_scenario(scenario_dir)
     if bumps_file is not None:
@@ -371,8 +369,6 @@ def conservation_check(scenario, seed: int, *, begin_s: float | None = None, end
     """Run ``scenario`` without bumps (virtual detectors at their sites) and with them, the
     same ``seed`` and period, and compare the vehicles inserted
     (:class:`sbeh_yield.traffic.conservation.Conservation`)."""
-    from sbeh_yield.traffic.conservation import compare
-    from sbeh_yield.traffic.layer import run_traffic
 
     base = simulate(scenario, original_prepared(scenario, site_detectors(scenario.bumps)), seed,
                     begin_s=begin_s, end_s=end_s, trips=False)
@@ -384,7 +380,6 @@ def with_bumps(scenario, bumps_file: str | Path):
     """``scenario`` with its bumps replaced by those of ``bumps_file`` (validated)."""
     import sumolib
 
-    from sbeh_yield.inputs.scenario import read_bumps
 
     net = sumolib.net.readNet(str(scenario.net_file), withInternal=True)
     bumps = read_bumps(Path(bumps_file), net, scenario.settings)

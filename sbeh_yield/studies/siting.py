@@ -50,6 +50,13 @@ from sbeh_yield.studies import costs
 from sbeh_yield.traffic import netprep
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.validate import check_candidate_count
+from sbeh_yield.chain import ModelChain, check_drive
+from sbeh_yield.inputs.csvtable import write_csv_table
+from sbeh_yield.inputs.design import load_design
+from sbeh_yield.inputs.scenario import Scenario, _drivable, load_scenario, read_bumps
+from sbeh_yield.inputs.validate import check_seed
+from sbeh_yield.output.report_inputs import report_inputs
+from sbeh_yield.output.reports import write_tables
 
 #: Crossing speed / set crossing speed measured on real bumps in SUMO 1.28: at a 10 km/h split
 #: (2.78 m/s) vehicles crossed at mean 2.25 m/s, p5 1.45, p95 2.93 (docs: DESIGN.md section 2).
@@ -74,7 +81,6 @@ DAY_S = 86400.0
 # --- candidates ------------------------------------------------------------------------------
 
 def _drivable_lanes(edge) -> tuple[int, ...]:
-    from sbeh_yield.inputs.scenario import _drivable
 
     return tuple(i for i, lane in enumerate(edge.getLanes()) if _drivable(lane))
 
@@ -141,7 +147,6 @@ def read_candidates(path: str | Path, net, settings, *, design: str = DEFAULT_DE
                     crossing_speed_kmh: float = DEFAULT_CROSSING_SPEED_KMH) -> pd.DataFrame:
     """Candidates from a CSV like ``bumps.csv``; ``design``, ``crossing_speed_kmh`` and ``lanes``
     may be missing (filled with the defaults and ``all``). Validated like a bump file."""
-    from sbeh_yield.inputs.scenario import read_bumps
 
     fill = {"design": design, "crossing_speed_kmh": f"{crossing_speed_kmh:g}", "lanes": "all"}
     bumps = read_bumps(Path(path), net, settings, defaults=fill)
@@ -221,7 +226,6 @@ def estimate(base: costs.SimOutput, candidates: pd.DataFrame, designs: dict, *,
     ``est_harvest_to_kinetic_cost``. ``net`` (sumolib) bounds the reference speed by the
     downstream speed (:func:`downstream_speeds`); without it the reference is the free speed.
     """
-    from sbeh_yield.chain import ModelChain
 
     cr = base.crossings
     ax = base.axles
@@ -352,7 +356,6 @@ class SiteResult:
 def chosen_budgets(result: SiteResult) -> dict[str, pd.DataFrame]:
     """``hourly, daily, classes, sizing, soc`` of the chosen bumps in the re-run with real bumps
     (each bump with its own design, the study's drive), through the model chain."""
-    from sbeh_yield.chain import ModelChain
 
     rerun = result.rerun
     chain = ModelChain.for_bumps(result.chosen_bumps, drive=result.provenance.get("drive", "mmr"))
@@ -362,7 +365,6 @@ def chosen_budgets(result: SiteResult) -> dict[str, pd.DataFrame]:
 
 def write_bump_csv(chosen: pd.DataFrame, path: Path) -> Path:
     """The chosen bumps as a scenario bump file (``bump_id,edge,pos_m,lanes,design,...``)."""
-    from sbeh_yield.inputs.csvtable import write_csv_table
 
     cols = ["bump_id", "edge", "pos_m", "lanes", "design", "crossing_speed_kmh"]
     return write_csv_table(chosen[cols], path)  # ids quoted: one starting with # stays data
@@ -392,10 +394,6 @@ def site_scenario(scenario_dir, *, candidates: str | Path = "all", top: int = 5,
     """
     import sumolib
 
-    from sbeh_yield.chain import ModelChain, check_drive
-    from sbeh_yield.inputs.design import load_design
-    from sbeh_yield.inputs.scenario import Scenario, load_scenario
-    from sbeh_yield.inputs.validate import check_seed
 
     check_drive(drive)
     if score not in SCORES:
@@ -481,7 +479,6 @@ def write_site_reports(result: SiteResult, out: str | Path) -> dict[str, Path]:
     """``site_ranking.parquet`` (chosen, side by side), ``site_candidates.parquet`` (all),
     ``chosen_bumps.csv`` (a scenario bump file) and ``site_map.png``, written together."""
     from sbeh_yield.output.plots import plot_network_map
-    from sbeh_yield.output.reports import write_tables
 
     prov = dict(result.provenance)
     units = {"score": "Wh" if prov.get("score") == "energy" else "1"}
@@ -490,7 +487,6 @@ def write_site_reports(result: SiteResult, out: str | Path) -> dict[str, Path]:
 
     def extra(folder: Path) -> list[Path]:
         from sbeh_yield.output.html import render_report
-        from sbeh_yield.output.report_inputs import report_inputs
 
         page, page_prov, notes = report_inputs(chosen_budgets(result), prov, scenario=result.scenario)
         notes = [f"Siting study: the page shows the {len(result.ranking)} chosen sites re-run with real bumps; "

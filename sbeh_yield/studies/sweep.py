@@ -16,6 +16,12 @@ import numbers
 from typing import TYPE_CHECKING, Iterable, Sequence
 
 from sbeh_yield.errors import InputError
+from sbeh_yield.budgets.economics import load_costs
+from sbeh_yield.harvest import axles as hv
+from sbeh_yield.inputs.design import design_path, load_design
+from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
+from sbeh_yield.io import atomic_path
+from sbeh_yield.paths import data_dir
 
 if TYPE_CHECKING:  # pragma: no cover
     import pandas as pd
@@ -101,8 +107,6 @@ def design_sweep(axles, base_design: str | None = None, *, gear_ratio: float | S
     import numpy as np
     import pandas as pd
 
-    from sbeh_yield.harvest import axles as hv
-    from sbeh_yield.inputs.design import load_design
 
     frame, period = _sweep_input(axles)
     if not isinstance(frame, pd.DataFrame):
@@ -232,7 +236,6 @@ _CONVERTER_KEYS = ("name", "max_voltage_v", "min_voltage_v", "max_current_a", "m
 
 
 def converters_path():
-    from sbeh_yield.paths import data_dir
 
     return data_dir() / "converters.toml"
 
@@ -240,7 +243,6 @@ def converters_path():
 @functools.lru_cache(maxsize=4)
 def load_converters(path: str | None = None) -> dict[str, Converter]:
     """The converter catalogue, validated (every value with a source; errors name file and field)."""
-    from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
 
     file = converters_path() if path is None else path
     doc = load_toml(file)
@@ -284,7 +286,6 @@ def with_converter(design, converter: Converter):
 def bump_cost_usd(converter: Converter | None) -> float:
     """Capital cost of one bump [USD]: the harvester and its electronics installed
     (``data/costs.toml``), plus the converter's price when the sweep chooses one."""
-    from sbeh_yield.studies.economics import load_costs
 
     costs = load_costs()
     base = costs["harvester.installed_cost"] + costs["electronics.installed_cost"]
@@ -325,9 +326,6 @@ def write_variant_design(base_design: str, row, path) -> "Path":
 
     import tomli_w
 
-    from sbeh_yield.inputs.design import design_path, load_design
-    from sbeh_yield.inputs.tomlio import load_toml
-    from sbeh_yield.output.parquet import atomic_path
 
     doc = load_toml(design_path(base_design))
     how = "sbeh-yield sweep: the variant with the most delivered energy per cost on the run's axles"

@@ -22,6 +22,9 @@ from sbeh_yield.errors import InputError
 from sbeh_yield.harvest.constants import TIRES
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
 from sbeh_yield.paths import data_dir
+from sbeh_yield import bounds
+from sbeh_yield.harvest.axles import axle_for_load, bus_power_w, crossing_trace
+from sbeh_yield.inputs.design import load_design
 
 QUANTITIES = ("peak_power", "pulse_mean_power")
 #: One phase of a balanced three-phase machine on a resistive load carries ``2 P cos^2(omega t) / 3``:
@@ -103,7 +106,6 @@ def load_measurements(path: str | Path | None = None) -> list[Measurement]:
             raise InputError("a row without a setup must say why in not_modelled", file=path,
                              field=f"{where}.not_modelled")
         if setups:
-            from sbeh_yield import bounds
 
             bounds.check("bump.crossing_speed_kmh", speed, file=path, field=f"{where}.speed_kmh")
         out.append(Measurement(id=row["id"], source=row["source"], quote=row["quote"], device=row["device"],
@@ -124,12 +126,9 @@ def _setup(s: dict, path: Path, where: str) -> Setup:
 
 def model_figure(m: Measurement, setup: Setup, tire: str) -> float:
     """The model's figure [W] for measurement ``m`` in the measurement's own terms."""
-    from sbeh_yield.cli.crossing import axle_parameters
-    from sbeh_yield.harvest.axles import bus_power_w, crossing_trace
-    from sbeh_yield.inputs.design import load_design
 
     design = load_design(setup.design)
-    axle = axle_parameters(setup.axle, setup.axle_load_kg, tire)
+    axle = axle_for_load(setup.axle, setup.axle_load_kg, tire=tire)
     results, trace = crossing_trace(design, axle, m.speed_kmh / 3.6, setup.drive)
     bus = bus_power_w(design, trace["generator_speed_mps"].to_numpy())
     if m.quantity == "peak_power":

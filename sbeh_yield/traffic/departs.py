@@ -28,6 +28,7 @@ import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
+from sbeh_yield.inputs.scenario import open_xml
 
 #: Braking rate assumed for the cap [m/s^2]: SUMO's default ``decel`` of buses, trucks and
 #: trailers (passenger cars: 4.5; SUMO documentation, "Vehicle Type Parameter Defaults").
@@ -157,7 +158,6 @@ def file_routes(root: ET.Element) -> dict[str, list[str]]:
 
 
 def _file_routes(path: Path) -> dict[str, list[str]]:
-    from sbeh_yield.inputs.scenario import open_xml
 
     out = {}
     try:

@@ -45,6 +45,8 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Callable, Iterable
 
 from sbeh_yield.errors import InputError
+from sbeh_yield.inputs.scenario import open_xml
+from sbeh_yield.traffic import netprep
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -211,7 +213,6 @@ def run_sumo(args: list[str], begin_s: float, end_s: float, *, reader, work: Pat
     InputError
         SUMO could not load or run the scenario (one line: file, item, SUMO's message).
     """
-    from sbeh_yield.traffic import netprep
 
     args = full_args(args, work, extra_args)
     netprep.sumo_home()
@@ -507,7 +508,6 @@ def sumo_error(err: BaseException, log_text: str, sources: Sources, when: str) -
 def locate(ident: str, files: Iterable[Path], mention: bool = False) -> Path | None:
     """The first file defining ``id="ident"`` (or the flow ``ident`` minus a ``.N`` suffix);
     with ``mention``, the first naming it in an edge list or ``from``/``to``."""
-    from sbeh_yield.inputs.scenario import open_xml
 
     cands = [ident]
     if re.search(r"\.\d+$", ident):

@@ -53,6 +53,9 @@ import pyarrow.compute as pc
 
 from sbeh_yield.traffic import netprep
 from sbeh_yield.inputs.validate import check_period, check_seed
+from sbeh_yield.inputs import vehicles
+from sbeh_yield.inputs.sumocfg import run_config
+from sbeh_yield.traffic import driver
 
 #: Simulated seconds between progress reports.
 CHUNK_S = 600.0
@@ -100,7 +103,6 @@ def write_detectors(detectors: pd.DataFrame, path: Path, out_file: Path,
 def sumo_args(scenario, prepared, seed: int, begin_s: float, end_s: float,
               extra_additionals: tuple[Path, ...] = ()) -> list[str]:
     """Command line for ``sumo`` (binary or libsumo) on the prepared network."""
-    from sbeh_yield.inputs.sumocfg import run_config
 
     args = ["sumo"]
     config = run_config(getattr(scenario, "sumo_options", {}))  # the configuration, cleaned
@@ -156,8 +158,6 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
     ``stats`` also holds SUMO's traffic accounting (:mod:`sbeh_yield.traffic.driver`) and
     ``depart_speed_capped`` (fixed depart speeds lowered by the network preparation).
     """
-    from sbeh_yield.inputs import vehicles
-    from sbeh_yield.traffic import driver
 
     seed = check_seed(seed)
     begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
@@ -584,7 +584,6 @@ def chunk_tables(records: dict, scenario, classes, seed: int, type_info: dict
     """Unsorted crossings and axles of some finished crossings; ``axles.crossing`` indexes rows
     of the crossings; ``crossings.attrs["dropped_unclassified"]`` counts vehicles without axle
     data (bicycles...)."""
-    from sbeh_yield.inputs import vehicles
 
     n = len(records["vehicle_id"])
     types = _vtype_lookup(scenario, type_info)

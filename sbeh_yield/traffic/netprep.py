@@ -14,7 +14,7 @@ speeds and lane-change permissions on the pieces). Routes naming a split edge ``
 rewritten to its pieces ``E E.sb1 ...`` (re-routing with duarouter would send traffic around
 the bumps). Prepared files live in a cache folder keyed by the SHA-256 of every input; every
 cached file is checked against the digest recorded when it was made, and a damaged entry is
-rebuilt (:mod:`sbeh_yield.traffic.cache`). ``Prepared.digest`` names the content SUMO runs on.
+rebuilt (:mod:`sbeh_yield.cache`). ``Prepared.digest`` names the content SUMO runs on.
 """
 
 from __future__ import annotations
@@ -30,7 +30,9 @@ import pandas as pd
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import digest, text_digest
 from sbeh_yield.sumo import cache_root, sumo_binary, sumo_home  # noqa: F401 (re-exported)
-from sbeh_yield.traffic import cache
+from sbeh_yield import cache
+from sbeh_yield.inputs.scenario import open_xml
+from sbeh_yield.traffic.departs import DepartLimits, file_routes
 
 #: Bump the version when the preparation changes, so old caches are not reused.
 #: 5: detector ids of bump ids SUMO cannot write; piece ids never taken. 6: verified entries
@@ -200,7 +202,6 @@ def prepare(scenario, cache_dir: Path | None = None) -> Prepared:
     meta = json.loads((entry.path / "prepared.json").read_text())
     piece_map = meta["pieces"]
     starts = meta["starts"]
-    from sbeh_yield.traffic.departs import DepartLimits
 
     departs = DepartLimits(starts, meta["speeds"], meta["own"], meta["lengths"], tuple(scenario.route_files))
     shared = _digest(list(scenario.route_files), {})  # shared routes may sit in another file
@@ -445,8 +446,6 @@ def _remapped_tree(path: Path, pieces: dict[str, list[str]], starts: dict[str, l
     """The parsed file with split edges replaced (and fixed depart speeds capped), or None if
     nothing in it changed; and the number of depart speeds capped."""
     try:
-        from sbeh_yield.inputs.scenario import open_xml
-
         with open_xml(path) as fh:
             tree = ET.parse(fh)
     except ET.ParseError as err:
@@ -454,7 +453,6 @@ def _remapped_tree(path: Path, pieces: dict[str, list[str]], starts: dict[str, l
     changed = False
     capped = 0
     if departs is not None:  # before the loop rewrites them to pieces
-        from sbeh_yield.traffic.departs import file_routes
 
         local_routes = file_routes(tree.getroot())
     handled: set[int] = set()  # inline routes already rewritten (piece 0 keeps the edge id)

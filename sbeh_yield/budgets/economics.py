@@ -56,6 +56,7 @@ import pandas as pd
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
 from sbeh_yield.paths import data_dir
+from sbeh_yield.budgets.sizing import load_devices
 
 #: The numbers of each table of ``costs.toml``: key -> (minimum, maximum, lower bound open).
 #: The limits are hard (what is physically or financially meaningful); the plausible ranges are
@@ -612,7 +613,6 @@ def assess(daily: pd.DataFrame, sizing: pd.DataFrame | None = None, *, costs: Co
     """
     costs = costs or load_costs()
     if battery is None:
-        from sbeh_yield.budgets.sizing import load_devices
         battery = load_devices()[1]
     notes = []
     if irradiation is None and latitude_deg is not None and longitude_deg is not None:
