@@ -25,7 +25,9 @@ from typing import Callable, Iterable
 import pyarrow.parquet as pq
 
 from sbeh_yield.errors import InputError
-from sbeh_yield.output.parquet import atomic_path, write_parquet
+from sbeh_yield.io import atomic_path
+from sbeh_yield.output.parquet import write_parquet
+from sbeh_yield.output.report_inputs import report_inputs, result_tables
 
 MANIFEST = "sbeh-yield-reports.json"
 JOURNAL = ".sbeh-yield-commit.json"
@@ -177,7 +179,6 @@ def _year_csv(result, folder: Path) -> list[Path]:
 def _page(result, folder: Path, irradiation=None) -> Path:
     """``report.html``: the self-contained page of the result (:mod:`sbeh_yield.output.html`)."""
     from sbeh_yield.output.html import render_report
-    from sbeh_yield.output.report_inputs import report_inputs, result_tables
 
     scenario = getattr(result, "scenario", None)
     if irradiation is None and scenario is not None:
