@@ -41,7 +41,7 @@ def test_the_three_formats_of_one_year_give_the_same_months():
     assert tables["epw"] == pytest.approx(tables["pvgis"], abs=0.03)
     assert tables["sam"] == pytest.approx(tables["pvgis"], abs=0.03)
     # winter below summer, a synthetic cloudiness below pvlib's clear sky at the site
-    from sbeh_yield.studies.economics import clearsky_monthly_irradiation
+    from sbeh_yield.budgets.economics import clearsky_monthly_irradiation
 
     clear = clearsky_monthly_irradiation(45.07, 7.69)["irradiation_kwh_per_m2_day"].to_numpy()
     assert (tables["pvgis"] < clear).all() and tables["pvgis"][11] < tables["pvgis"][6]

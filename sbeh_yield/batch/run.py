@@ -38,7 +38,9 @@ from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import code_digest, text_digest
 from sbeh_yield.inputs import daytypes
 from sbeh_yield.inputs.design import design_path
-from sbeh_yield.inputs.clock import override
+from sbeh_yield.budgets import calendar_year as cy
+from sbeh_yield.inputs import calendar
+from sbeh_yield.inputs.clock import HOW_TO_STATE, override, whole_hours
 from sbeh_yield.inputs.scenario import Scenario, load_scenario, with_clock
 from sbeh_yield.inputs.validate import check_period, check_seed_count
 from sbeh_yield.output.parquet import write_parquet
@@ -297,7 +299,7 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
         "days_per_year": {d.name: d.days_per_year for d in chosen},
         "config_hash": text_digest("".join(u.key for u in units)),
         "unit_keys": [u.key for u in units], "assessment_notes": notes,
-        "clock": None if clock is None else clock.to_dict(),
+        "clock": None if clock is None else clock.to_dict(), "clock_notes": clock_notes,
         "traffic": accounting.summarize(units, stats_of),
     }
     return RunResult(scenario=scenario, seeds=seed_list, drive=drive, designs=first, provenance=provenance,
@@ -311,10 +313,6 @@ def on_calendar(tables: dict, scenario, clock, chosen: list, begin_s: float, end
     """The batch's tables on the calendar: timestamps beside the simulation clock and the year's
     hourly series (:mod:`sbeh_yield.budgets.calendar_year`), with notes on the clock and on what
     could not be laid on it."""
-    from sbeh_yield.budgets import calendar_year as cy
-    from sbeh_yield.inputs import calendar
-    from sbeh_yield.inputs.clock import HOW_TO_STATE, whole_hours
-
     if clock is None:  # a window's own note (the assessment's) says how to state it
         return tables, ([] if not am.is_whole_days(begin_s, end_s) else
                         [f"The simulation clock's start is not stated: the tables have no wall-clock times and the "

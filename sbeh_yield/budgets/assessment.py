@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from sbeh_yield.inputs.clock import HOW_TO_STATE
 from sbeh_yield.budgets import exceedance as ex
 from sbeh_yield.budgets import losses as lo
 from sbeh_yield.budgets import profiles as pr
@@ -120,8 +121,6 @@ def _hhmm(seconds: float) -> str:
 def _one_design(axles, hourly, daily, begin_s, end_s, drive, designs, profile, day_types, uncertainty, factors,
                 devices, battery, notes, sens=None, with_losses=True, clock: _Clock = _Clock(0.0, {})
                 ) -> dict[str, pd.DataFrame]:
-    from sbeh_yield.inputs.clock import HOW_TO_STATE
-
     out: dict[str, pd.DataFrame] = {}
     if is_whole_days(begin_s, end_s):
         day_table, hour_table = daily, _local_hours(hourly, clock.offset_s or 0.0)

@@ -53,6 +53,7 @@ from typing import Mapping
 import numpy as np
 import pandas as pd
 
+from sbeh_yield.inputs.weather import read_monthly_irradiation  # noqa: F401 (a user's monthly table)
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
 from sbeh_yield.paths import data_dir
@@ -376,38 +377,6 @@ def bump_economics(daily: pd.DataFrame, costs: Costs,
 
 
 # --- PV alternative --------------------------------------------------------------------------
-
-def read_monthly_irradiation(path: str | Path) -> pd.DataFrame:
-    """A user's monthly irradiation table: CSV ``month,irradiation_kwh_per_m2_day``.
-
-    ``month`` 1-12, each once; ``irradiation_kwh_per_m2_day`` the mean daily irradiation in the
-    panel's plane [kWh/m^2/d], > 0 (e.g. from PVGIS or a local met service).
-    """
-    path = Path(path)
-    try:
-        df = pd.read_csv(path, comment="#")
-    except FileNotFoundError:
-        raise InputError("file not found", file=path) from None
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
-        raise InputError(f"not a CSV table ({err})", file=path) from None
-    for col in ("month", "irradiation_kwh_per_m2_day"):
-        if col not in df.columns:
-            raise InputError("missing column", file=path, field=col)
-    for i, row in enumerate(df.itertuples(), start=2):
-        m, h = row.month, row.irradiation_kwh_per_m2_day
-        if not (isinstance(m, (int, np.integer)) and 1 <= m <= 12):
-            raise InputError(f"line {i}, month: expected 1-12, got {m!r}", file=path)
-        if not (isinstance(h, (int, float, np.number)) and math.isfinite(h) and 0 < h < 15):
-            raise InputError(f"line {i}, irradiation_kwh_per_m2_day: expected a number in (0, 15), got {h!r}",
-                             file=path)
-    if sorted(df["month"].tolist()) != list(range(1, 13)):
-        raise InputError("need each month 1-12 exactly once", file=path, field="month")
-    out = df[["month", "irradiation_kwh_per_m2_day"]].sort_values("month").reset_index(drop=True)
-    out["month"] = out["month"].astype(np.int64)
-    out["irradiation_kwh_per_m2_day"] = out["irradiation_kwh_per_m2_day"].astype(float)
-    out["source"] = f"user table {path.name}"
-    return out
-
 
 def clearsky_monthly_irradiation(latitude_deg: float, longitude_deg: float, clear_sky_fraction: float = 1.0,
                                  *, tilt_deg: float | None = None, year: int = 2023) -> pd.DataFrame:

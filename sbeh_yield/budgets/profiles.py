@@ -26,6 +26,7 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield import bounds
+from sbeh_yield.columns import table as column_table
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.hourly_profile import (SHARE_SUM_TOLERANCE_PCT, HourlyProfile,  # noqa: F401 (the inputs)
                                              load_hourly_profiles, parse_hourly_profile)
@@ -104,9 +105,7 @@ def window_as_simulated(hourly_budget_df: pd.DataFrame, begin_s: float, end_s: f
 
 def _ordered(out: pd.DataFrame) -> pd.DataFrame:
     """The ``window`` table's columns in the registry's order."""
-    from sbeh_yield.columns import table
-
-    order = [c for c in table("window").columns if c in out.columns]
+    order = [c for c in column_table("window").columns if c in out.columns]
     return out[order + [c for c in out.columns if c not in order]]
 
 

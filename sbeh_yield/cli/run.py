@@ -9,6 +9,8 @@ from pathlib import Path
 from sbeh_yield.batch.engine import ENGINES
 from sbeh_yield.errors import InputError
 from sbeh_yield.harvest.constants import DRIVES
+from sbeh_yield.inputs.clock import HOW_TO_STATE
+from sbeh_yield.inputs.weather import read_irradiation
 from sbeh_yield.batch.accounting import summary_line
 from sbeh_yield.batch.run import run_scenario
 from sbeh_yield.output.reports import check_out, report_names, write_reports
@@ -113,8 +115,6 @@ def print_bump_table(table) -> None:
               "chopper burns below the converter's start-up voltage or above its ratings; share of the converter's "
               "energy plus it; per limit in daily.parquet and report.html; docs/physics.md, Rated chain)")
     if unexpanded:
-        from sbeh_yield.inputs.clock import HOW_TO_STATE
-
         print(f"(a window shorter than a day without a clock: as simulated, not expanded to a day; {HOW_TO_STATE})")
     if "profile" in table:
         print(f"(a window shorter than a day: per day is the window expanded by the hourly profile "
@@ -147,8 +147,6 @@ def run(args) -> int:
     store = Path(args.store) if args.store else Path(args.out) / "units"
     check_out(args.out, report_names(RunResult, not args.no_plots), store=store)
     if args.irradiation and not args.no_plots:  # bad weather is refused before the work, not after it
-        from sbeh_yield.inputs.weather import read_irradiation
-
         read_irradiation(args.irradiation)
     result = run_scenario(args.scenario, seeds=args.seeds, design=args.design, drive=args.drive,
                           progress=progress, begin_s=args.begin_s, end_s=args.end_s,

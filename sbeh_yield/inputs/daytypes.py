@@ -38,6 +38,7 @@ from pathlib import Path
 from typing import Any, Sequence
 
 from sbeh_yield.errors import InputError
+from sbeh_yield.inputs.calendar import parse_days
 from sbeh_yield.inputs.tomlio import check_keys, number, resolve_path
 from sbeh_yield.inputs.sumocfg import read_sumocfg, write_config
 
@@ -59,9 +60,9 @@ class DayType:
     route_files: tuple[Path, ...] | None = None
     vtypes: Any = field(default=None, compare=False, repr=False)
     #: Which dates it stands for (weekday names, "holiday"; :mod:`sbeh_yield.inputs.calendar`); None: not said.
-    days: tuple[str, ...] | None = None
+    days: tuple[str, ...] | None = field(default=None, compare=False)
     #: Whether ``days_per_year`` was stated (else the default, or the calendar's count).
-    days_stated: bool = True
+    days_stated: bool = field(default=True, compare=False)
 
     def spec(self) -> dict:
         """What changes the traffic (for content hashes): the demand, not the day count."""
@@ -78,8 +79,6 @@ def parse_day_types(table, *, file: Path, folder: Path, calendar: bool = False) 
     more than 366. With ``calendar`` (a stated clock) ``days_per_year`` may be missing (NaN here:
     :func:`sbeh_yield.inputs.calendar.apply_calendar` counts it).
     """
-    from sbeh_yield.inputs.calendar import parse_days
-
     if table is None:
         return {DEFAULT_NAME: DayType(DEFAULT_NAME, DAYS_PER_YEAR, days=parse_days(None, DEFAULT_NAME, file=file,
                                                                                      field=""), days_stated=False)}

@@ -7,7 +7,7 @@
 - an EnergyPlus weather file (``.epw``), ``pvlib.iotools.read_epw``;
 - a SAM CSV weather file (the NSRDB's format: a line of metadata names, a line of values, then
   ``Year,Month,Day,Hour,Minute,...,GHI,DNI,DHI,...``), ``pvlib.iotools.read_nsrdb_psm4``;
-- the monthly table ``month,irradiation_kwh_per_m2_day`` (:func:`sbeh_yield.studies.economics.read_monthly_irradiation`);
+- the monthly table ``month,irradiation_kwh_per_m2_day`` (:func:`read_monthly_irradiation`);
 
 any of them gzipped (``.gz``). An hourly file must hold every hour of one year (8760, or 8784
 in a leap year) with finite GHI, DNI and DHI in W/m^2 (:data:`GHI_MAX_RANGE_W_PER_M2`: a year
@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import gzip
 import io
+import math
 from pathlib import Path
 
 import numpy as np
@@ -45,11 +46,41 @@ def read_irradiation(path: str | Path, kind: str | None = None) -> pd.DataFrame:
         raise InputError("weather file not found", file=path)
     kind = kind or detect(path)
     if kind == "monthly":
-        from sbeh_yield.studies.economics import read_monthly_irradiation
-
         return read_monthly_irradiation(path)
     hourly, lat, lon, what = read_hourly(path, kind)
     return monthly_plane_of_array(hourly, lat, lon, f"{what} {path.name}")
+
+
+def read_monthly_irradiation(path: str | Path) -> pd.DataFrame:
+    """A user's monthly irradiation table: CSV ``month,irradiation_kwh_per_m2_day``.
+
+    ``month`` 1-12, each once; ``irradiation_kwh_per_m2_day`` the mean daily irradiation in the
+    panel's plane [kWh/m^2/d], > 0 (e.g. from PVGIS or a local met service).
+    """
+    path = Path(path)
+    try:
+        df = pd.read_csv(path, comment="#")
+    except FileNotFoundError:
+        raise InputError("file not found", file=path) from None
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
+        raise InputError(f"not a CSV table ({err})", file=path) from None
+    for col in ("month", "irradiation_kwh_per_m2_day"):
+        if col not in df.columns:
+            raise InputError("missing column", file=path, field=col)
+    for i, row in enumerate(df.itertuples(), start=2):
+        m, h = row.month, row.irradiation_kwh_per_m2_day
+        if not (isinstance(m, (int, np.integer)) and 1 <= m <= 12):
+            raise InputError(f"line {i}, month: expected 1-12, got {m!r}", file=path)
+        if not (isinstance(h, (int, float, np.number)) and math.isfinite(h) and 0 < h < 15):
+            raise InputError(f"line {i}, irradiation_kwh_per_m2_day: expected a number in (0, 15), got {h!r}",
+                             file=path)
+    if sorted(df["month"].tolist()) != list(range(1, 13)):
+        raise InputError("need each month 1-12 exactly once", file=path, field="month")
+    out = df[["month", "irradiation_kwh_per_m2_day"]].sort_values("month").reset_index(drop=True)
+    out["month"] = out["month"].astype(np.int64)
+    out["irradiation_kwh_per_m2_day"] = out["irradiation_kwh_per_m2_day"].astype(float)
+    out["source"] = f"user table {path.name}"
+    return out
 
 
 def detect(path: Path) -> str:
@@ -196,4 +227,4 @@ def monthly_plane_of_array(hourly: pd.DataFrame, latitude_deg: float, longitude_
                          "source": source})
 
 
-__all__ = ["read_irradiation", "read_hourly", "detect", "monthly_plane_of_array", "GHI_MAX_RANGE_W_PER_M2", "KINDS"]
+__all__ = ["read_irradiation", "read_monthly_irradiation", "read_hourly", "detect", "monthly_plane_of_array", "GHI_MAX_RANGE_W_PER_M2", "KINDS"]

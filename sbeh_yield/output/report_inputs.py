@@ -14,6 +14,7 @@ from typing import Mapping
 
 import pandas as pd
 
+from sbeh_yield.inputs.weather import read_irradiation
 from sbeh_yield.errors import InputError
 from sbeh_yield.output.parquet import read_provenance, read_units
 from sbeh_yield.budgets import economics as ec, losses as lo
@@ -134,13 +135,11 @@ def report_inputs(tables: Mapping[str, pd.DataFrame], provenance: Mapping, *, sc
     """
 
     check_lonlat(latitude_deg, longitude_deg)
-    from sbeh_yield.inputs.weather import read_irradiation
-
     costs = ec.load_costs(costs_path)
     irradiation = read_irradiation(irradiation_path) if irradiation_path else None
     out = dict(tables)
-    notes: list[str] = []
     prov = dict(provenance)
+    notes: list[str] = list(prov.get("clock_notes") or [])  # what the run's clock is, stated or assumed
     folder = prov.get("scenario_dir")
     site = None
     if scenario is not None:

@@ -24,6 +24,7 @@ from typing import Callable, Iterable
 
 import pyarrow.parquet as pq
 
+from sbeh_yield.budgets.calendar_year import year_hours_csv
 from sbeh_yield.errors import InputError
 from sbeh_yield.io import atomic_path
 from sbeh_yield.output.parquet import write_parquet
@@ -165,8 +166,6 @@ YEAR_CSV = "year_hourly.csv"
 
 def _year_csv(result, folder: Path) -> list[Path]:
     """``year_hourly.csv``: the delivered energy of each hour of the year per bump (none without the series)."""
-    from sbeh_yield.budgets.calendar_year import year_hours_csv
-
     year = getattr(result, "year_hourly", None)
     if year is None or not len(year):
         return []
