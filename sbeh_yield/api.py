@@ -18,16 +18,6 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Iterable, Sequence
 
 from sbeh_yield.errors import InputError
-from sbeh_yield.batch.counts import harvest_counts as _harvest
-from sbeh_yield.batch.run import run_scenario
-from sbeh_yield.budgets.sizing import Battery, Device, load_devices, size_devices
-from sbeh_yield.inputs.counts import counts_axles as _axles
-from sbeh_yield.inputs.measured_trace import read_trace
-from sbeh_yield.inputs.observations import read_observations
-from sbeh_yield.inputs.scenario import load_scenario as _load
-from sbeh_yield.studies import calibrate as cal
-from sbeh_yield.studies.siting import chosen_budgets, site_scenario
-from sbeh_yield.studies.sweep import design_sweep as _sweep
 
 if TYPE_CHECKING:  # pragma: no cover
     import pandas as pd
@@ -57,6 +47,7 @@ def load_scenario(path: str | Path) -> "Scenario":
         designs and the assessment's tables (``uncertainty``, ``traffic_factors``,
         ``hourly_profile``), every one parsed and checked.
     """
+    from sbeh_yield.inputs.scenario import load_scenario as _load
 
     return _load(path)
 
@@ -80,6 +71,7 @@ def run(scenario_dir: str | Path, seeds: int | None = None, design: str | None =
         DataFrames ``crossings, axles, hourly, daily, classes, summary, sizing, soc`` and the
         run's ``provenance``; see :func:`sbeh_yield.batch.run.run_scenario`.
     """
+    from sbeh_yield.batch.run import run_scenario
 
     return run_scenario(scenario_dir, seeds=seeds, design=design, drive=drive, begin_s=begin_s, end_s=end_s,
                         **options)
@@ -103,6 +95,7 @@ def site(scenario_dir: str | Path, *, candidates: str | Path = "all", top: int =
     -------
     The siting result; its ``ranking`` DataFrame has one row per candidate, best first.
     """
+    from sbeh_yield.studies.siting import site_scenario
 
     return site_scenario(scenario_dir, candidates=candidates, top=top, max_speed_kmh=max_speed_kmh,
                          min_spacing_m=min_spacing_m, seed=seed, **options)
@@ -110,6 +103,7 @@ def site(scenario_dir: str | Path, *, candidates: str | Path = "all", top: int =
 
 def _devices(devices, default: dict) -> list:
     """Device objects from None (all), a Device, a key, or an iterable/mapping of either."""
+    from sbeh_yield.budgets.sizing import Device
 
     if devices is None:
         return list(default.values())
@@ -148,6 +142,7 @@ def hourly_budget(result) -> "pd.DataFrame":
     rerun, chosen = getattr(result, "rerun", None), getattr(result, "chosen_bumps", None)
     if rerun is None or chosen is None:
         raise InputError(f"expected a run, counts or siting result, got {type(result).__name__}", field="result")
+    from sbeh_yield.studies.siting import chosen_budgets
 
     return chosen_budgets(result)["hourly"]
 
@@ -177,6 +172,7 @@ def size(hourly, devices=None, battery=None, *, traces: bool = False):
         device_energy_wh_per_day, loss_of_load_probability, autonomy_days, ...``; the traces
         have ``time_h, stored_wh, soc, ...``.
     """
+    from sbeh_yield.budgets.sizing import Battery, load_devices, size_devices
 
     import pandas as pd
 
@@ -217,6 +213,7 @@ def design_sweep(axles, base_design: str | None = None, *, gear_ratio: float | S
     (one row per variant, drive, bump and class, with energy per day, the clipped energy by limit
     and the cost); :func:`sbeh_yield.studies.sweep.rank_variants` ranks it by delivered energy per cost.
     """
+    from sbeh_yield.studies.sweep import design_sweep as _sweep
 
     return _sweep(axles, base_design, gear_ratio=gear_ratio, load_resistance_ohm=load_resistance_ohm,
                   flywheel_inertia_kg_m2=flywheel_inertia_kg_m2, converter=converter, drives=drives,
@@ -232,6 +229,7 @@ def counts_axles(csv_path: str | Path, *, seed: int = 1, crossing_speed_kmh: flo
         ``bump_id, lane_index, vehicle_id, class_key, axle_index, offset_m, time_s, speed_mps,
         axle_load_kg, axle_model`` (see :mod:`sbeh_yield.inputs.counts`).
     """
+    from sbeh_yield.inputs.counts import counts_axles as _axles
 
     return _axles(csv_path, seed=seed, crossing_speed_kmh=crossing_speed_kmh)[2]
 
@@ -253,6 +251,7 @@ def harvest_counts(csv_path: str | Path, *, seed: int = 1, design: str | Path | 
     CountsResult
         DataFrames ``counts, crossings, axles, hourly, daily, classes, summary, sizing, soc``.
     """
+    from sbeh_yield.batch.counts import harvest_counts as _harvest
 
     return _harvest(csv_path, seed=seed, design=design, drive=drive, crossing_speed_kmh=crossing_speed_kmh)
 
@@ -286,6 +285,8 @@ def calibrate(trace, fit, *, speed_kmh: float, axle_load_kg: float, design: str 
         fitted ``arrival_time_s``), ``design`` (the calibrated Design), ``residuals``, ``traces``,
         ``toml`` (the design file text), ``warnings``.
     """
+    from sbeh_yield.inputs.measured_trace import read_trace
+    from sbeh_yield.studies import calibrate as cal
 
     if isinstance(speed_kmh, bool) or not isinstance(speed_kmh, numbers.Real) or not math.isfinite(speed_kmh) \
             or speed_kmh <= 0:
@@ -306,6 +307,8 @@ def calibrate_observations(observations, fit, *, design: str | Path = "paper-pro
     ``read_observations`` returns. Returns a ``Calibration`` whose ``residuals`` has one row per
     observation (observed and model figures).
     """
+    from sbeh_yield.inputs.observations import read_observations
+    from sbeh_yield.studies import calibrate as cal
 
     source = "observations"
     if isinstance(observations, (str, Path)):

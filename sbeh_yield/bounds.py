@@ -27,9 +27,12 @@ import os
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas as pd  # the result checks take DataFrames; the input bounds load no pandas (the CLI's parser)
 
 from sbeh_yield.errors import InputError
 
@@ -53,7 +56,11 @@ class ResultDefect(RuntimeError):
     """
 
     def __init__(self, message: str, rows: pd.DataFrame | None = None):
-        self.rows = rows if rows is not None else pd.DataFrame()
+        if rows is None:
+            import pandas as pd
+
+            rows = pd.DataFrame()
+        self.rows = rows
         super().__init__(message)
 
 
@@ -69,9 +76,10 @@ class Bound:
     source: str
     warn_low: float | None = None
     warn_high: float | None = None
+    low_open: bool = False  # the low end itself is outside (an efficiency of 0, a life of 0 years)
 
     def describe(self) -> str:
-        return f"[{self.low:g}, {self.high:g}] {self.shown_unit}".rstrip()
+        return f"{'(' if self.low_open else '['}{self.low:g}, {self.high:g}] {self.shown_unit}".rstrip()
 
     @property
     def shown_unit(self) -> str:
@@ -137,6 +145,34 @@ BOUNDS: dict[str, Bound] = {b.key: b for b in (
     _B("counts.speed_kmh", 0.5, 200.0, "km/h", "spot speeds: walking pace to above any posted limit (130 km/h EU motorways); 200 km/h is a recording error", warn_high=140.0),
     _B("counts.speed_sd_kmh", 0.0, 60.0, "km/h", "spot-speed standard deviations are 5-15 km/h (ITE Manual of Transportation Engineering Studies)", warn_high=30.0),
     # --- results -----------------------------------------------------------------------------
+    # --- the costs file (data/costs.toml) and the devices file (data/devices.toml): domain limits;
+    # each value's own plausible range is stated beside it in the file ([ranges], [sources]) -------
+    _B("costs.harvester.installed_cost", 0.0, math.inf, "currency", "a cost is not negative"),
+    _B("costs.harvester.maintenance_per_year", 0.0, math.inf, "currency/a", "a cost is not negative"),
+    _B("costs.harvester.life_years", 0.0, 100.0, "a", "a service life of (0, 100] years", low_open=True),
+    _B("costs.electronics.installed_cost", 0.0, math.inf, "currency", "a cost is not negative"),
+    _B("costs.electronics.maintenance_per_year", 0.0, math.inf, "currency/a", "a cost is not negative"),
+    _B("costs.electronics.life_years", 0.0, 100.0, "a", "a service life of (0, 100] years", low_open=True),
+    _B("costs.battery.cost_per_wh", 0.0, math.inf, "currency/Wh", "a cost is not negative"),
+    _B("costs.battery.life_years", 0.0, 100.0, "a", "a service life of (0, 100] years", low_open=True),
+    _B("costs.finance.discount_rate", -1.0, 1.0, "1", "a discount rate must be > -100 % and <= 100 %", low_open=True),
+    _B("costs.grid.tariff_per_kwh", 0.0, math.inf, "currency/kWh", "a tariff is not negative"),
+    _B("costs.grid.connection_cost", 0.0, math.inf, "currency", "a cost is not negative"),
+    _B("costs.pv.module_cost_per_wp", 0.0, math.inf, "currency/Wp", "a cost is not negative"),
+    _B("costs.pv.fixed_cost", 0.0, math.inf, "currency", "a cost is not negative"),
+    _B("costs.pv.maintenance_per_year", 0.0, math.inf, "currency/a", "a cost is not negative"),
+    _B("costs.pv.life_years", 0.0, 100.0, "a", "a service life of (0, 100] years", low_open=True),
+    _B("costs.pv.performance_ratio", 0.0, 1.0, "1", "a performance ratio is in (0, 1] (IEC 61724)", low_open=True),
+    _B("costs.pv.clear_sky_fraction", 0.0, 1.0, "1", "a share of clear-sky irradiation is in (0, 1]", low_open=True),
+    _B("costs.pv.autonomy_days", 0.0, 365.0, "d", "days of battery autonomy in (0, 365]", low_open=True),
+    _B("devices.battery.capacity_wh", 0.0, math.inf, "Wh", "a capacity is not negative"),
+    _B("devices.battery.charge_efficiency", 0.0, 1.0, "1", "an efficiency is in (0, 1]", low_open=True),
+    _B("devices.battery.discharge_efficiency", 0.0, 1.0, "1", "an efficiency is in (0, 1]", low_open=True),
+    _B("devices.battery.depth_of_discharge", 0.0, 1.0, "1", "a usable share of the capacity is in (0, 1]", low_open=True),
+    _B("devices.battery.self_discharge_per_month", 0.0, 0.999999, "1/month", "a battery keeps some charge over a month"),
+    _B("devices.active_power_w", 0.0, math.inf, "W", "a device that runs draws power", low_open=True),
+    _B("devices.standby_power_w", 0.0, math.inf, "W", "a power draw is not negative"),
+    _B("devices.duty_cycle", 0.0, 1.0, "1", "a share of the active hours is in [0, 1]"),
     _B("result.body_peak_accel_mps2", 0.0, 10 * GRAVITY_MPS2, "m/s^2", "chassis durability load cases use a 3 g vertical bump; 10 g vertical breaks suspensions and injures occupants (crash pulses are 20-40 g)"),
 )}
 
@@ -157,7 +193,12 @@ def check(key: str, value: float, *, file: str | Path | None = None, field: str 
     b = BOUNDS[key]
     v = float(value)
     field = field or key
-    if not (math.isfinite(v) and b.low <= v <= b.high):
+    if b.low_open or b.high == math.inf:  # a limit of the quantity's domain, not of plausibility
+        if not (math.isfinite(v) and (b.low < v if b.low_open else b.low <= v) and v <= b.high):
+            high = f" and <= {b.high:g}" if b.high < math.inf else ""
+            raise InputError(f"must be {'>' if b.low_open else '>='} {b.low:g}{high}, got {v:g} ({b.source})",
+                             file=file, field=field)
+    elif not (math.isfinite(v) and b.low <= v <= b.high):
         raise InputError(f"{v:g}{' ' + b.shown_unit if b.shown_unit else ''} is outside the plausible range {b.describe()} ({b.source})",
                          file=file, field=field)
     lo = b.low if b.warn_low is None else b.warn_low
@@ -322,6 +363,8 @@ def _vehicle_energy_violations(axles: pd.DataFrame, stroke: np.ndarray) -> np.nd
     keys = [c for c in ("seed", "day_type", "design", "bump_id", "lane_index", "vehicle_id") if c in axles]
     load = axles["axle_load_kg"].to_numpy(dtype=float)
     v = axles["speed_mps"].to_numpy(dtype=float)
+    import pandas as pd
+
     groups = np.zeros(len(axles), dtype=np.int64)  # one integer per vehicle crossing (factorized keys)
     for c in keys:
         k, uniques = pd.factorize(axles[c], sort=False)

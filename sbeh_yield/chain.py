@@ -34,7 +34,7 @@ STEPS = ("harvest", "budgets", "size")
 AXLE_INPUT_COLUMNS = ("bump_id", "lane_index", "vehicle_id", "axle_index", "time_s", "speed_mps",
                       "axle_load_kg", "axle_model")
 #: The tables :meth:`ModelChain.run` returns.
-TABLES = ("axles", "hourly", "daily", "classes", "sizing", "soc")
+TABLES = columns.CHAIN_REPORTS
 
 
 def check_drive(drive: str) -> str:

@@ -457,12 +457,17 @@ TABLES: dict[str, Table] = {t.name: t for t in (
            "load_power_w", "current_a", "voltage_v")),
 )}
 
-#: The reports of ``sbeh-yield run`` in the order they are written.
+#: The tables of the model chain, axles to state of charge (:mod:`sbeh_yield.chain`).
+CHAIN_REPORTS = ("axles", "hourly", "daily", "classes", "sizing", "soc")
+#: The tables of the yield assessment (:mod:`sbeh_yield.budgets.assessment`).
 ASSESSMENT_REPORTS = ("window", "exceedance", "uncertainty", "sensitivity", "month_hour", "lifetime", "losses")
-RUN_REPORTS = ("crossings", "axles", "hourly", "daily", "classes", "summary", "sizing", "soc", "annual",
-               *ASSESSMENT_REPORTS)
+#: The tables a unit of a batch keeps in its store (:mod:`sbeh_yield.batch.store`): its crossings,
+#: its chain and its loss waterfall.
+UNIT_PARTS = ("crossings", *CHAIN_REPORTS, "losses")
+#: The reports of ``sbeh-yield run`` in the order they are written.
+RUN_REPORTS = ("crossings", *CHAIN_REPORTS[:4], "summary", *CHAIN_REPORTS[4:], "annual", *ASSESSMENT_REPORTS)
 #: The reports of ``sbeh-yield counts``.
-COUNTS_REPORTS = ("crossings", "axles", "hourly", "daily", "classes", "summary", "sizing", "soc", *ASSESSMENT_REPORTS)
+COUNTS_REPORTS = ("crossings", *CHAIN_REPORTS[:4], "summary", *CHAIN_REPORTS[4:], *ASSESSMENT_REPORTS)
 
 
 def table(name: str) -> Table:

@@ -294,25 +294,22 @@ def test_assessment_tables_write_with_units(tmp_path):
     budget = ex.uncertainty_budget(daily, sens_table(["a"]), u)
     exc = ex.exceedance(daily, budget, u)
     life = seasons.lifetime(exc, seasons.load_traffic_factors())
-    for name, df, units in (("exceedance", exc, ex.units()), ("uncertainty", budget, ex.units()),
-                            ("lifetime", life, seasons.units())):
-        read = read_units(write_parquet(df, tmp_path / f"{name}.parquet", units=units))
+    for name, df in (("exceedance", exc), ("uncertainty", budget), ("lifetime", life)):
+        read = read_units(write_parquet(df, tmp_path / f"{name}.parquet", table=name))
         numeric = [c for c in df.columns if pd.api.types.is_float_dtype(df[c])]
         assert set(numeric) <= set(read), (name, set(numeric) - set(read))
     assert read_units(tmp_path / "exceedance.parquet")["energy_delivered_wh_per_year_p90"] == "Wh/a"
 
 
 def test_variants_with_the_same_kernel_inputs_are_harvested_once(monkeypatch):
-    import sbeh_yield.harvest.axles as api
-
     seen = []
-    real = api.harvest
+    real = ex.harvest  # the harvest as the sensitivity binds it (sbeh_yield.harvest.axles.harvest)
 
     def counting(table, *a, **kw):
         seen.append(table["variant"].nunique())
         return real(table, *a, **kw)
 
-    monkeypatch.setattr(api, "harvest", counting)
+    monkeypatch.setattr(ex, "harvest", counting)
     axles = synthetic_axles()
     params = ["torque_constant_nm_per_a", "voltage_constant_v_s_per_rad", "power_electronics_efficiency"]
     sens = ex.sensitivity(axles, parameters=params, max_vehicles_per_bump=None).set_index(["bump_id", "parameter"])

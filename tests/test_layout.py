@@ -87,6 +87,10 @@ LAYERS = ("ground", "inputs", "traffic", "harvest", "budgets", "chain", "output"
 GROUND = {"errors", "paths", "hashing", "io", "cache", "bounds", "columns", "startup", "sumo"}
 #: Libraries worth loading only where they are used (compile or start-up cost, optional extras).
 HEAVY = ("numba", "libsumo", "traci", "matplotlib", "scipy", "dask", "distributed", "pvlib")
+#: The start-up boundary: ``sbeh-yield``'s parser and ``import sbeh_yield`` load no pandas
+#: (tests/test_cli.py), so the command modules, the API facade and the OSM import whose defaults
+#: the parser shows import their work where it runs.
+STARTUP = ("sbeh_yield", "sbeh_yield.api", "sbeh_yield.inputs.osm")
 
 
 def _layer(module: str) -> int | None:
@@ -161,7 +165,8 @@ def test_every_subpackage_has_a_layer():
 
 def test_lazy_imports_only_at_the_heavy_boundaries():
     _, inner, heavy = _imports_by_place()
-    light = sorted(f"{m} -> {d}" for m, deps in inner.items() for d in deps if d not in heavy)
+    light = sorted(f"{m} -> {d}" for m, deps in inner.items() for d in deps
+                   if d not in heavy and m not in STARTUP and not m.startswith("sbeh_yield.cli"))
     assert light == [], "import these at the top of the module: they load nothing heavy"
 
 

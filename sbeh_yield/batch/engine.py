@@ -27,12 +27,14 @@ import socket
 import sys
 import threading
 import time
-from typing import Callable, Iterator
+from typing import TYPE_CHECKING, Callable, Iterator
 
-from sbeh_yield.batch.units import Unit
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import code_digest
 from sbeh_yield.inputs.validate import check_workers
+
+if TYPE_CHECKING:  # pragma: no cover
+    from sbeh_yield.batch.units import Unit  # annotations only: the CLI's parser takes ENGINES from here
 
 ENGINES = ("local", "dask")
 

@@ -17,12 +17,13 @@ from typing import Iterable
 
 import pandas as pd
 
+from sbeh_yield import columns
 from sbeh_yield.batch.units import Unit
 from sbeh_yield.output.parquet import write_parquet
 from sbeh_yield.output.reports import recover
 
 #: The tables of one unit, each a Parquet file in its store folder.
-PARTS = ("crossings", "axles", "hourly", "daily", "classes", "sizing", "soc", "losses")
+PARTS = columns.UNIT_PARTS
 MANIFEST = "manifest.json"
 
 

@@ -22,6 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
+from sbeh_yield import columns
 from sbeh_yield.budgets import exceedance as ex
 from sbeh_yield.budgets import losses as lo
 from sbeh_yield.budgets import profiles as pr
@@ -31,7 +32,7 @@ from sbeh_yield.budgets.sizing import load_devices
 log = logging.getLogger(__name__)
 
 #: The tables :func:`assess` returns, in the order the reports are written.
-TABLES = ("window", "exceedance", "uncertainty", "sensitivity", "month_hour", "lifetime", "losses")
+TABLES = columns.ASSESSMENT_REPORTS
 
 
 def is_whole_days(begin_s: float, end_s: float) -> bool:

@@ -54,33 +54,22 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield.errors import InputError
-from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
+from sbeh_yield import bounds
+from sbeh_yield.inputs.tomlio import check_keys, load_toml, need_source, number, table, text
 from sbeh_yield.paths import data_dir
 from sbeh_yield.budgets.sizing import load_devices
 
-#: The numbers of each table of ``costs.toml``: key -> (minimum, maximum, lower bound open).
-#: The limits are hard (what is physically or financially meaningful); the plausible ranges are
-#: the file's ``[ranges]``.
+#: The numbers of each table of ``costs.toml``; their hard limits (what is physically or
+#: financially meaningful) are ``bounds.BOUNDS["costs.<table>.<key>"]``, their plausible ranges the file's ``[ranges]``.
 _NUMBERS = {
-    "harvester": {"installed_cost": (0.0, math.inf, False), "maintenance_per_year": (0.0, math.inf, False),
-                  "life_years": (0.0, 100.0, True)},
-    "electronics": {"installed_cost": (0.0, math.inf, False), "maintenance_per_year": (0.0, math.inf, False),
-                    "life_years": (0.0, 100.0, True)},
-    "battery": {"cost_per_wh": (0.0, math.inf, False), "life_years": (0.0, 100.0, True)},
-    "finance": {"discount_rate": (-1.0, 1.0, True)},
-    "grid": {"tariff_per_kwh": (0.0, math.inf, False), "connection_cost": (0.0, math.inf, False)},
-    "pv": {"module_cost_per_wp": (0.0, math.inf, False), "fixed_cost": (0.0, math.inf, False),
-           "maintenance_per_year": (0.0, math.inf, False), "life_years": (0.0, 100.0, True),
-           "performance_ratio": (0.0, 1.0, True), "clear_sky_fraction": (0.0, 1.0, True),
-           "autonomy_days": (0.0, 365.0, True)},
+    "harvester": ("installed_cost", "maintenance_per_year", "life_years"),
+    "electronics": ("installed_cost", "maintenance_per_year", "life_years"),
+    "battery": ("cost_per_wh", "life_years"),
+    "finance": ("discount_rate",),
+    "grid": ("tariff_per_kwh", "connection_cost"),
+    "pv": ("module_cost_per_wp", "fixed_cost", "maintenance_per_year", "life_years", "performance_ratio",
+           "clear_sky_fraction", "autonomy_days"),
 }
-
-#: Units of the economics tables' columns (money columns carry the currency at run time).
-UNITS = {"energy_delivered_kwh_per_day": "kWh/d", "energy_delivered_kwh_per_year": "kWh/yr",
-         "life_years": "yr", "payback_years": "yr", "discounted_payback_years": "yr",
-         "payback_vs_pv_years": "yr", "pv_peak_power_w": "W", "battery_wh": "Wh", "pv_battery_wh": "Wh",
-         "device_energy_wh_per_day": "Wh/d", "irradiation_kwh_per_m2_day": "kWh/m^2/d"}
-
 
 @dataclass(frozen=True)
 class Costs:
@@ -117,28 +106,22 @@ def load_costs(path: str | Path | None = None) -> Costs:
     path = Path(path) if path is not None else data_dir() / "costs.toml"
     doc = load_toml(path)
     check_keys(doc, ["currency", "price_year", "ranges", "sources", *_NUMBERS], file=path)
-    currency = doc.get("currency")
-    if not isinstance(currency, str) or not currency.strip():
-        raise InputError("expected a non-empty string", file=path, field="currency")
+    currency = text(doc, "currency", file=path)
     year = doc.get("price_year")
     if isinstance(year, bool) or not isinstance(year, int) or not 1900 <= year <= 2200:
         raise InputError(f"expected a year, got {year!r}", file=path, field="price_year")
-    sources = _table(doc, "sources", path)
-    ranges_t = _table(doc, "ranges", path)
-    _need_source(sources, "price_year", path)
+    sources = table(doc, "sources", file=path)
+    ranges_t = table(doc, "ranges", file=path)
+    need_source(sources, "price_year", file=path)
     values, ranges = {}, {}
-    for table, numbers in _NUMBERS.items():
-        t = _table(doc, table, path)
-        check_keys(t, numbers, file=path, where=table)
-        for key, (lo, hi, lo_open) in numbers.items():
-            name = f"{table}.{key}"
-            v = number(t, key, file=path, where=table)
-            if v < lo or (lo_open and v == lo) or v > hi:
-                what = "a discount rate must be > -100 % and <= 100 %" if name == "finance.discount_rate" else \
-                    f"must be {'>' if lo_open else '>='} {lo:g}" + (f" and <= {hi:g}" if hi < math.inf else "")
-                raise InputError(f"{what}, got {v:g}", file=path, field=name)
-            _need_source(sources, name, path)
-            ranges[name] = _range(ranges_t, name, v, lo, hi, lo_open, path)
+    for name_of_table, numbers in _NUMBERS.items():
+        t = table(doc, name_of_table, file=path)
+        check_keys(t, numbers, file=path, where=name_of_table)
+        for key in numbers:
+            name = f"{name_of_table}.{key}"
+            v = bounds.check(f"costs.{name}", number(t, key, file=path, where=name_of_table), file=path, field=name)
+            need_source(sources, name, file=path)
+            ranges[name] = _range(ranges_t, name, v, bounds.bound(f"costs.{name}"), path)
             values[name] = v
     for name in ranges_t:
         if name not in values:
@@ -146,22 +129,7 @@ def load_costs(path: str | Path | None = None) -> Costs:
     return Costs(currency.strip(), year, values, ranges, {k: str(v) for k, v in sources.items()}, str(path))
 
 
-def _table(doc: dict, key: str, path: Path) -> dict:
-    if key not in doc:
-        raise InputError("missing table", file=path, field=key)
-    if not isinstance(doc[key], dict):
-        raise InputError("expected a table", file=path, field=key)
-    return doc[key]
-
-
-def _need_source(sources: dict, name: str, path: Path) -> None:
-    s = sources.get(name)
-    if not isinstance(s, str) or not s.strip():
-        raise InputError("value has no source (add it to [sources])", file=path, field=f"sources.{name}")
-
-
-def _range(ranges: dict, name: str, value: float, lo: float, hi: float, lo_open: bool,
-           path: Path) -> tuple[float, float]:
+def _range(ranges: dict, name: str, value: float, limits: bounds.Bound, path: Path) -> tuple[float, float]:
     r = ranges.get(name)
     field = f"ranges.{name}"
     if r is None:
@@ -171,7 +139,7 @@ def _range(ranges: dict, name: str, value: float, lo: float, hi: float, lo_open:
     if not ok or not float(r[0]) <= value <= float(r[1]):
         raise InputError(f"expected [low, high] around the value {value:g}, got {r!r}", file=path, field=field)
     a, b = float(r[0]), float(r[1])
-    if a < lo or (lo_open and a == lo) or b > hi:
+    if a < limits.low or (limits.low_open and a == limits.low) or b > limits.high:
         raise InputError(f"range outside the allowed limits, got {r!r}", file=path, field=field)
     return a, b
 

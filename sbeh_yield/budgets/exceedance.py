@@ -649,16 +649,3 @@ def uncertainty_sensitivity(axles: pd.DataFrame, uncertainty: Uncertainty, *,
     return sensitivity(axles, designs, drive=drive, parameters=sorted(u.model_pct), rel_step=steps,
                        max_vehicles_per_bump=max_vehicles_per_bump, seed=u.seed, model_form=u.model_form,
                        bump_rank=bump_rank)
-
-
-def units(energy: str = "energy_delivered_wh") -> dict[str, str]:
-    """Units of the exceedance and uncertainty columns (for ``write_parquet``)."""
-    out = {"days_per_year": "d/a", "uncertainty_day_pct": "%", "uncertainty_year_pct": "%",
-           "input_uncertainty_pct": "%", "energy_uncertainty_pct": "%", "elasticity": "1",
-           "variance_share": "1", "source_variance_share": "1", "samples": "1",
-           "elasticity_up": "1", "elasticity_down": "1", "rel_step": "1",
-           **{f"{c}{x}": "1" for c in ELASTICITY_OF.values() for x in ("", "_up", "_down")}}
-    for stat in ("mean", *(f"p{p}" for p in EXCEEDANCE_LEVELS)):
-        out[f"{energy}_per_day_{stat}"] = "Wh/d"
-        out[f"{energy}_per_year_{stat}"] = "Wh/a"
-    return out

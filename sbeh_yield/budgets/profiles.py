@@ -135,14 +135,3 @@ def hourly_from_window(expanded: pd.DataFrame, profile: HourlyProfile) -> pd.Dat
         out["vehicles"] = np.repeat(expanded["vehicles_per_day_estimate"].to_numpy(dtype=float), 24) * k
     out["profile"] = profile.name
     return out
-
-
-def units() -> dict[str, str]:
-    """Units of the expanded-window columns (for ``write_parquet``)."""
-    out = {"window_share_of_day": "d", "expansion_factor": "1", "window_vehicles": "1",
-           "vehicles_per_day_estimate": "1/d"}
-    for e in _ENERGIES:
-        out[f"window_{e}"] = "Wh"
-        out[f"window_{e}_per_hour"] = "Wh/h"
-        out[f"{e[:-3]}_wh_per_day_estimate"] = "Wh/d"
-    return out

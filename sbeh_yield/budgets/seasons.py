@@ -156,14 +156,3 @@ def lifetime(exceedance: pd.DataFrame, factors: TrafficFactors, *,
             block[f"cumulative_{energy}_{s}"] = np.cumsum(e)
         rows.append(block)
     return pd.concat(rows, ignore_index=True) if rows else pd.DataFrame()
-
-
-def units(energy: str = "energy_delivered_wh") -> dict[str, str]:
-    """Units of the month-by-hour and lifetime columns (for ``write_parquet``)."""
-    out = {"days_in_month": "d", "month_factor": "1", "traffic_factor": "1",
-           "degradation_factor": "1", "availability": "1", "year": "a", energy: "Wh",
-           "mean_power_w": "W"}
-    for s in ("mean", "p50", "p75", "p90", "p99"):
-        out[f"{energy}_per_year_{s}"] = "Wh/a"
-        out[f"cumulative_{energy}_{s}"] = "Wh"
-    return out

@@ -65,7 +65,8 @@ from sbeh_yield.budgets import storage
 from sbeh_yield.budgets.storage import simulate_storage, steady_start_wh, storage_step  # noqa: F401 (re-exported)
 from sbeh_yield.errors import InputError
 from sbeh_yield.paths import data_dir
-from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
+from sbeh_yield import bounds
+from sbeh_yield.inputs.tomlio import check_keys, load_toml, need_source, number, table, text
 
 HOURS_PER_MONTH = 730.5  # 365.25 d * 24 h / 12
 
@@ -152,18 +153,11 @@ class Battery:
 
 # --- reading data/devices.toml ---------------------------------------------------------------
 
-_BATTERY_NUMBERS = {  # key: (minimum, exclusive minimum?, maximum)
-    "capacity_wh": (0.0, False, math.inf),
-    "charge_efficiency": (0.0, True, 1.0),
-    "discharge_efficiency": (0.0, True, 1.0),
-    "depth_of_discharge": (0.0, True, 1.0),
-    "self_discharge_per_month": (0.0, False, 0.999999),
-}
-_DEVICE_NUMBERS = {
-    "active_power_w": (0.0, True, math.inf),
-    "standby_power_w": (0.0, False, math.inf),
-    "duty_cycle": (0.0, False, 1.0),
-}
+#: The numbers of the battery and of each device; their limits are ``bounds.BOUNDS["devices.battery.<key>"]``
+#: and ``bounds.BOUNDS["devices.<key>"]``.
+_BATTERY_NUMBERS = ("capacity_wh", "charge_efficiency", "discharge_efficiency", "depth_of_discharge",
+                    "self_discharge_per_month")
+_DEVICE_NUMBERS = ("active_power_w", "standby_power_w", "duty_cycle")
 
 
 def load_devices(path: str | Path | None = None) -> tuple[dict[str, Device], Battery]:
@@ -175,13 +169,13 @@ def load_devices(path: str | Path | None = None) -> tuple[dict[str, Device], Bat
     path = Path(path) if path is not None else data_dir() / "devices.toml"
     doc = load_toml(path)
     check_keys(doc, ["battery", "devices", "sources"], file=path)
-    sources = _table(doc, "sources", path, "")
-    battery_t = _table(doc, "battery", path, "")
+    sources = table(doc, "sources", file=path)
+    battery_t = table(doc, "battery", file=path)
     check_keys(battery_t, ["name", *_BATTERY_NUMBERS], file=path, where="battery")
-    battery = Battery(name=_text(battery_t, "name", path, "battery"),
-                      **{k: _bounded(battery_t, k, path, "battery", *lim, sources=sources)
-                         for k, lim in _BATTERY_NUMBERS.items()})
-    devices_t = _table(doc, "devices", path, "")
+    battery = Battery(name=text(battery_t, "name", file=path, where="battery"),
+                      **{k: _bounded(battery_t, k, path, "battery", "devices.battery", sources=sources)
+                         for k in _BATTERY_NUMBERS})
+    devices_t = table(doc, "devices", file=path)
     if not devices_t:
         raise InputError("no devices", file=path, field="devices")
     devices = {}
@@ -190,45 +184,19 @@ def load_devices(path: str | Path | None = None) -> tuple[dict[str, Device], Bat
         if not isinstance(t, dict):
             raise InputError("expected a table", file=path, field=where)
         check_keys(t, ["name", "active_hours", *_DEVICE_NUMBERS], file=path, where=where)
-        values = {k: _bounded(t, k, path, where, *lim, sources=sources)
-                  for k, lim in _DEVICE_NUMBERS.items()}
+        values = {k: _bounded(t, k, path, where, "devices", sources=sources) for k in _DEVICE_NUMBERS}
         if values["standby_power_w"] > values["active_power_w"]:
             raise InputError("standby power exceeds active power", file=path,
                              field=f"{where}.standby_power_w")
-        devices[key] = Device(key=key, name=_text(t, "name", path, where),
+        devices[key] = Device(key=key, name=text(t, "name", file=path, where=where),
                               active_hours=_hours(t, path, where, sources), **values)
     return devices, battery
 
 
-def _table(doc: dict, key: str, path: Path, where: str) -> dict:
-    field = f"{where}.{key}" if where else key
-    if key not in doc:
-        raise InputError("missing table", file=path, field=field)
-    if not isinstance(doc[key], dict):
-        raise InputError("expected a table", file=path, field=field)
-    return doc[key]
-
-
-def _text(t: dict, key: str, path: Path, where: str) -> str:
-    v = t.get(key)
-    if not isinstance(v, str) or not v.strip():
-        raise InputError("expected a non-empty string", file=path, field=f"{where}.{key}")
-    return v
-
-
-def _need_source(sources: dict, field: str, path: Path) -> None:
-    s = sources.get(field)
-    if not isinstance(s, str) or not s.strip():
-        raise InputError("value has no source (add it to [sources])", file=path,
-                         field=f"sources.{field}")
-
-
-def _bounded(t: dict, key: str, path: Path, where: str, lo: float, lo_open: bool, hi: float,
-             *, sources: dict) -> float:
-    v = number(t, key, file=path, where=where, positive=lo_open and lo == 0.0, minimum=lo)
-    if v > hi:
-        raise InputError(f"must be <= {hi:g}, got {v:g}", file=path, field=f"{where}.{key}")
-    _need_source(sources, f"{where}.{key}", path)
+def _bounded(t: dict, key: str, path: Path, where: str, bound: str, *, sources: dict) -> float:
+    """``t[key]`` inside ``bounds.BOUNDS[f"{bound}.{key}"]``, with its source."""
+    v = bounds.check(f"{bound}.{key}", number(t, key, file=path, where=where), file=path, field=f"{where}.{key}")
+    need_source(sources, f"{where}.{key}", file=path)
     return v
 
 
@@ -242,7 +210,7 @@ def _hours(t: dict, path: Path, where: str, sources: dict) -> tuple[int, int]:
     if not ok or not (0 <= v[0] <= 23 and 1 <= v[1] <= 24) or v[0] == v[1]:
         raise InputError(f"expected [start, end) hours with 0 <= start <= 23, 1 <= end <= 24, "
                          f"start != end; got {v!r}", file=path, field=field)
-    _need_source(sources, field, path)
+    need_source(sources, field, file=path)
     return int(v[0]), int(v[1])
 
 
@@ -312,11 +280,6 @@ def trace_storage(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: Battery,
     """``battery`` starting full over ``repetitions`` back-to-back copies of the series."""
     return _simulate(np.tile(harvest_wh, repetitions), np.tile(load_wh, repetitions), battery,
                      battery.usable_wh)
-
-
-def can_balance(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: Battery) -> bool:
-    """Whether storage can return the load over the series: eta_c eta_d sum(h) > sum(l)."""
-    return bool(_can_balance(np.atleast_2d(harvest_wh), np.atleast_2d(load_wh), battery)[0])
 
 
 def _can_balance(harvest_wh: np.ndarray, load_wh: np.ndarray, battery: Battery) -> np.ndarray:

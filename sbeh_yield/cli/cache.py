@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-from sbeh_yield import cache
 
 
 def register(sub) -> None:
@@ -19,6 +18,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from sbeh_yield import cache
 
     if args.clear:
         where = cache.root()

@@ -10,14 +10,6 @@ import math
 from pathlib import Path
 
 from sbeh_yield.errors import InputError
-from sbeh_yield import bounds
-from sbeh_yield.inputs.design import load_design
-from sbeh_yield.inputs.measured_trace import read_trace
-from sbeh_yield.inputs.observations import read_observations
-from sbeh_yield.io import atomic_path
-from sbeh_yield.output.plots_calibration import plot_calibration, plot_observations
-from sbeh_yield.studies import calibrate as cal
-from sbeh_yield.studies.calibrate import ARRIVAL
 
 
 def register(sub) -> None:
@@ -58,6 +50,8 @@ TRACE_ONLY = (("speed_kmh", "--speed-kmh"), ("axle_load_kg", "--axle-load-kg"), 
 
 
 def run(args) -> int:
+    from sbeh_yield.inputs.design import load_design
+    from sbeh_yield.studies import calibrate as cal
 
     if (args.trace is None) == (args.observations is None):
         raise InputError("give a TRACE or --observations FILE (one of them)", field="TRACE")
@@ -72,6 +66,7 @@ def run(args) -> int:
         for name, flag in TRACE_ONLY + (("bootstrap", "--bootstrap"),):
             if getattr(args, name) not in (None, 0):
                 raise InputError("only with a TRACE: each observation gives its own", field=flag)
+        from sbeh_yield.inputs.observations import read_observations
 
         params = cal.parse_fit(args.fit, field="--fit")
         load_design(args.design)
@@ -82,6 +77,8 @@ def run(args) -> int:
         print_observations(result, args)
         print("wrote " + ", ".join(str(p) for p in written))
         return 0
+    from sbeh_yield import bounds
+    from sbeh_yield.inputs.measured_trace import read_trace
 
     for value, flag in ((args.speed_kmh, "--speed-kmh"), (args.axle_load_kg, "--axle-load-kg")):
         if value is None:
@@ -111,6 +108,9 @@ def write_outputs(result, out: Path, *, trace_name: str, speed_kmh: float | None
     every one of them is written (nothing is left half-written)."""
     from contextlib import ExitStack
 
+    from sbeh_yield.io import atomic_path
+    from sbeh_yield.output.plots_calibration import plot_calibration, plot_observations
+    from sbeh_yield.studies.calibrate import ARRIVAL
 
     base = result.design.name
     toml_path = out / f"{base}-calibrated.toml"

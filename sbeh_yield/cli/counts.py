@@ -5,10 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 
 from sbeh_yield.harvest.constants import DRIVES
-from sbeh_yield.batch.counts import harvest_counts
-from sbeh_yield.cli.run import print_bump_table
-from sbeh_yield.output.reports import check_out, report_names, write_reports
-from sbeh_yield.results import CountsResult, bump_table, bump_table_json
 
 
 def register(sub) -> None:
@@ -31,6 +27,10 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from sbeh_yield.batch.counts import harvest_counts
+    from sbeh_yield.cli.run import print_bump_table
+    from sbeh_yield.output.reports import check_out, report_names, write_reports
+    from sbeh_yield.results import CountsResult, bump_table, bump_table_json
 
     check_out(args.out, report_names(CountsResult, not args.no_plots))
     result = harvest_counts(args.file, seed=args.seed, design=args.design, drive=args.drive,

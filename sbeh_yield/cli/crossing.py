@@ -6,14 +6,7 @@ import json
 import math
 
 from sbeh_yield.errors import InputError
-from sbeh_yield.harvest.axles import axle_for_load
 from sbeh_yield.harvest.constants import DRIVES, TIRES
-from sbeh_yield import bounds
-from sbeh_yield.harvest.axles import CONTACT_LENGTH_COLUMN, crossing_trace
-from sbeh_yield.inputs.design import load_design
-from sbeh_yield.inputs.measured_trace import model_signals
-from sbeh_yield.output.parquet import write_parquet
-from sbeh_yield.output.plots_crossing import plot_crossing
 
 
 def register(sub) -> None:
@@ -37,7 +30,11 @@ def register(sub) -> None:
 def run(args) -> int:
     if not math.isfinite(args.speed_kmh) or args.speed_kmh <= 0:
         raise InputError(f"must be > 0, got {args.speed_kmh:g}", field="--speed-kmh")
+    from sbeh_yield.harvest.axles import CONTACT_LENGTH_COLUMN, axle_for_load, crossing_trace
+    from sbeh_yield.inputs.design import load_design
+    from sbeh_yield.output.parquet import write_parquet
 
+    from sbeh_yield import bounds
 
     bounds.check("bump.crossing_speed_kmh", args.speed_kmh, field="--speed-kmh")
     if args.axle_load_kg is not None:
@@ -49,6 +46,7 @@ def run(args) -> int:
     speed_mps = args.speed_kmh / 3.6
     results, trace = crossing_trace(design, axle, speed_mps, args.drive)
     if args.trace:
+        from sbeh_yield.inputs.measured_trace import model_signals
 
         # the measured signals, as the calibration defines them: the file is a calibration input as it is
         signals = model_signals(trace, design, args.drive)
@@ -57,6 +55,7 @@ def run(args) -> int:
                       provenance={"design": design.name, "axle": args.axle, "drive": args.drive, "tire": tire,
                                   "speed_mps": speed_mps, "axle_load_kg": args.axle_load_kg})
     if args.plot:
+        from sbeh_yield.output.plots_crossing import plot_crossing
 
         other = "rigid" if args.drive == "mmr" else "mmr"
         other_tire = "point" if tire == "enveloping" else "enveloping"

@@ -18,10 +18,9 @@ import sys
 import threading
 
 from sbeh_yield.errors import InputError
-from sbeh_yield import __version__
 
 #: The subcommands, each a module ``sbeh_yield.cli.<name>``.
-COMMANDS = ("run", "crossing", "traffic", "counts", "site", "sweep", "report", "osm", "calibrate", "cache", "validate")
+COMMANDS = ("run", "crossing", "traffic", "counts", "site", "costs", "sweep", "report", "osm", "calibrate", "cache", "validate")
 #: Python parameter -> command-line flag, for errors raised by library code.
 FLAGS = {name: "--" + name.replace("_", "-") for name in (
     "drive", "seeds", "seed", "begin_s", "end_s", "workers", "scheduler", "engine", "design", "day_types",
@@ -30,6 +29,7 @@ FLAGS = {name: "--" + name.replace("_", "-") for name in (
 
 
 def _version() -> str:
+    from sbeh_yield import __version__
 
     return __version__
 

@@ -3,11 +3,10 @@
 from __future__ import annotations
 
 import sys
-from sbeh_yield.errors import InputError
-from sbeh_yield.inputs import osm
 
 
 def register(sub) -> None:
+    from sbeh_yield.inputs import osm
 
     d = osm.Demand()
     p = sub.add_parser(
@@ -37,6 +36,8 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from sbeh_yield.errors import InputError
+    from sbeh_yield.inputs import osm
 
     if not args.tolerance_m > 0:
         raise InputError(f"must be > 0, got {args.tolerance_m!r}", field="--tolerance-m")

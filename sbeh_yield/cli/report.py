@@ -3,9 +3,6 @@
 from __future__ import annotations
 
 from pathlib import Path
-from sbeh_yield.errors import InputError
-from sbeh_yield.inputs.scenario import load_scenario
-from sbeh_yield.output.report_inputs import folder_tables, report_inputs
 
 
 def register(sub) -> None:
@@ -29,7 +26,9 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from sbeh_yield.errors import InputError
     from sbeh_yield.output.html import render_report
+    from sbeh_yield.output.report_inputs import folder_tables, report_inputs
 
     if args.days_per_year is not None and not 0 < args.days_per_year <= 366:
         raise InputError(f"must be in (0, 366], got {args.days_per_year:g}", field="--days-per-year")
@@ -47,6 +46,7 @@ def run(args) -> int:
 def _scenario(named: str | None, provenance: dict):
     """The scenario for the map: the folder the user names (it must load), else the run's if it
     is found from here, else None."""
+    from sbeh_yield.inputs.scenario import load_scenario
 
     folder = named or provenance.get("scenario_dir")
     if folder and (named is not None or Path(folder).is_dir()):

@@ -9,10 +9,6 @@ from pathlib import Path
 from sbeh_yield.batch.engine import ENGINES
 from sbeh_yield.errors import InputError
 from sbeh_yield.harvest.constants import DRIVES
-from sbeh_yield.batch.accounting import summary_line
-from sbeh_yield.batch.run import run_scenario
-from sbeh_yield.output.reports import check_out, report_names, write_reports
-from sbeh_yield.results import CLIPPED_SHOWN_SHARE, RunResult, bump_table, bump_table_json, year_table
 
 
 def register(sub) -> None:
@@ -80,6 +76,7 @@ def print_bump_table(table) -> None:
     converter's ratings clip is shown where it is above 1 % of the load-side energy."""
     import pandas as pd
 
+    from sbeh_yield.results import CLIPPED_SHOWN_SHARE
 
     table = table.copy()
     shown = table["clipped_share"] > CLIPPED_SHOWN_SHARE if "clipped_share" in table else None
@@ -105,6 +102,7 @@ def print_year_table(result) -> None:
     """The year per bump, when every day type of the scenario ran."""
     import pandas as pd
 
+    from sbeh_yield.results import year_table
 
     year = year_table(result)
     if year is None:
@@ -119,6 +117,9 @@ def print_year_table(result) -> None:
 
 
 def run(args) -> int:
+    from sbeh_yield.batch.run import run_scenario
+    from sbeh_yield.output.reports import check_out, report_names, write_reports
+    from sbeh_yield.results import RunResult, bump_table, bump_table_json
 
     progress = Progress(args.quiet)
     t0 = time.perf_counter()
@@ -134,6 +135,7 @@ def run(args) -> int:
                   f"{len(result.crossings):,} crossings, {len(result.axles):,} axles in "
                   f"{time.perf_counter() - t0:.1f} s")
     if not args.quiet:
+        from sbeh_yield.batch.accounting import summary_line
 
         print(summary_line(result.provenance["traffic"]), file=sys.stderr)
     paths = write_reports(result, args.out, plots=not args.no_plots, quiet=args.quiet,

@@ -5,8 +5,6 @@ from __future__ import annotations
 from pathlib import Path
 
 from sbeh_yield.errors import InputError
-from sbeh_yield.output.parquet import read_provenance, read_table, write_parquet
-from sbeh_yield.studies import sweep as sw
 
 
 def _numbers(text: str | None, flag: str) -> list[float] | None:
@@ -39,6 +37,8 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
+    from sbeh_yield.output.parquet import read_provenance, read_table, write_parquet
+    from sbeh_yield.studies import sweep as sw
 
     run_dir = Path(args.run_dir)
     path = run_dir / "axles.parquet"

@@ -8,12 +8,6 @@ from pathlib import Path
 
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.validate import check_seed
-from sbeh_yield.hashing import digest
-from sbeh_yield.inputs.daytypes import input_files
-from sbeh_yield.inputs.scenario import load_scenario
-from sbeh_yield.output.reports import check_out, write_tables
-from sbeh_yield.paths import data_dir
-from sbeh_yield.traffic.layer import run_traffic
 
 
 def register(sub) -> None:
@@ -32,6 +26,9 @@ def register(sub) -> None:
 
 def run(args) -> int:
 
+    from sbeh_yield.inputs.scenario import load_scenario
+    from sbeh_yield.output.reports import check_out, write_tables
+    from sbeh_yield.traffic.layer import run_traffic
 
     sc = load_scenario(args.scenario)
     seed = check_seed(sc.seeds[0] if args.seed is None else args.seed, field="--seed")
@@ -73,6 +70,9 @@ def run(args) -> int:
 
 def _inputs_hash(scenario, seed: int, begin_s: float, end_s: float) -> str:
     """SHA-256 over every file the traffic run reads (SUMO inputs, bumps, vehicle data) and its settings."""
+    from sbeh_yield.hashing import digest
+    from sbeh_yield.inputs.daytypes import input_files
+    from sbeh_yield.paths import data_dir
 
     day_type = next(iter(scenario.day_types.values()))
     files = [*input_files(scenario, day_type), *sorted((data_dir() / "vehicles").glob("*.toml")),

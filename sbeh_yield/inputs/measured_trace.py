@@ -48,10 +48,12 @@ from typing import Sequence
 import numpy as np
 import pandas as pd
 
+from sbeh_yield import columns
 from sbeh_yield.errors import InputError
 
-#: Measured signals a trace may carry, with their units.
-SIGNAL_UNITS = {"cover_disp_m": "m", "power_w": "W", "load_power_w": "W", "current_a": "A", "voltage_v": "V"}
+#: Measured signals a trace may carry, with their units (from the column registry).
+SIGNAL_UNITS = {name: columns.VARIABLES[name].unit
+                for name in ("cover_disp_m", "power_w", "load_power_w", "current_a", "voltage_v")}
 #: Other names read as a signal (the displacement's name before it took the crossing trace's).
 ALIASES = {"cover_displacement_m": "cover_disp_m"}
 TIME_COLUMN = "time_s"

@@ -48,10 +48,6 @@ from typing import TYPE_CHECKING
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
 from sbeh_yield.paths import data_dir
-from sbeh_yield import sumo as installed
-from sbeh_yield.inputs.csvtable import write_csv_table
-from sbeh_yield.inputs.scenario import BUMP_FOOTPRINT_M, load_scenario
-from sbeh_yield.inputs.sumocfg import write_config
 
 if TYPE_CHECKING:  # pragma: no cover - the command line reads this module's defaults without pandas
     import pandas as pd
@@ -263,6 +259,7 @@ def _middle(pts: list[tuple[float, float]]) -> tuple[float, float]:
 # --- SUMO tools --------------------------------------------------------------------------------
 
 def _tool_env() -> dict[str, str]:
+    from sbeh_yield import sumo as installed
 
     home = installed.sumo_home()
     env = dict(os.environ, SUMO_HOME=str(home))
@@ -295,6 +292,7 @@ def _run_all(cmds: dict[str, list[str]], extract: Path, cwd: Path) -> None:
 
 def build_network(extract: Path, folder: Path) -> Path:
     """``folder/net.xml`` from the extract (netconvert, SUMO's OSM typemaps)."""
+    from sbeh_yield import sumo as installed
 
     typemaps = ",".join(str(installed.sumo_home() / "data" / "typemap" / t) for t in TYPEMAPS)
     net = folder / "net.xml"
@@ -323,6 +321,7 @@ def build_demand(net: Path, demand: Demand, folder: Path, extract: Path) -> tupl
 
     Returns the number of trips per class and of routed vehicles.
     """
+    from sbeh_yield import sumo as installed
 
     end_s = demand.hours * 3600.0
     vtypes = write_vtypes(folder / "vtypes.add.xml")
@@ -401,6 +400,7 @@ def place_devices(devices: list[Device], net, speeds: dict[str, float], extract:
                   ) -> tuple[pd.DataFrame, list[tuple[str, str]]]:
     """Bump rows (``bump_id, edge, pos_m, lanes, design, crossing_speed_kmh, osm_id``) for the
     vertical devices on roads open to cars, and ``(osm_id, reason)`` of those skipped."""
+    from sbeh_yield.inputs.scenario import BUMP_FOOTPRINT_M
 
     by_way = _edges_by_way(net)
     rows, skipped = [], []
@@ -474,6 +474,7 @@ seeds = [{demand.seed}]
 
 
 def _write_config(folder: Path, demand: Demand) -> Path:
+    from sbeh_yield.inputs.sumocfg import write_config
 
     return write_config({"net-file": "net.xml", "route-files": "routes.rou.xml",
                          "additional-files": "vtypes.add.xml", "begin": "0",
@@ -502,6 +503,8 @@ def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand
     """
     import sumolib
 
+    from sbeh_yield.inputs.csvtable import write_csv_table
+    from sbeh_yield.inputs.scenario import load_scenario
 
     extract, out = Path(extract).resolve(), Path(out).resolve()
     demand.check()

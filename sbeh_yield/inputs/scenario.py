@@ -52,7 +52,7 @@ from sbeh_yield.inputs.design import Design, load_design
 from sbeh_yield.inputs.validate import check_seed, check_seed_count
 from sbeh_yield.inputs.csvtable import LINE, read_csv_table
 from sbeh_yield.inputs.sumocfg import SumoConfig, read_sumocfg
-from sbeh_yield.inputs.tomlio import check_keys, load_toml, number, resolve_path
+from sbeh_yield.inputs.tomlio import check_keys, load_toml, number, resolve_path, table
 from sbeh_yield.inputs.vehicles import check_vtypes
 from sbeh_yield.inputs.design import available_designs
 from sbeh_yield.paths import data_dir
@@ -153,7 +153,7 @@ def load_scenario(path: str | Path) -> Scenario:
     name, description, sources = _texts(raw, toml_path, base.name)
     assessment = _assessment_tables(raw, toml_path, name)
     types = daytypes.parse_day_types(raw.get("day_types"), file=toml_path, folder=base)
-    sumo = _table(raw, "sumo", toml_path)
+    sumo = table(raw, "sumo", file=toml_path)
     check_keys(sumo, _SUMO_KEYS, file=toml_path, where="sumo")
 
     cfg = None
@@ -178,9 +178,9 @@ def load_scenario(path: str | Path) -> Scenario:
     step = cfg.step_length_s if cfg is not None else 1.0
     ballistic = cfg.ballistic if cfg is not None else False
 
-    seeds = _seeds(_table(raw, "run", toml_path, required=False), cfg, toml_path)
+    seeds = _seeds(table(raw, "run", file=toml_path, required=False), cfg, toml_path)
 
-    btab = _table(raw, "bumps", toml_path)
+    btab = table(raw, "bumps", file=toml_path)
     check_keys(btab, _BUMP_KEYS, file=toml_path, where="bumps")
     settings = _settings(btab, toml_path)
     if "file" not in btab:
@@ -221,7 +221,7 @@ def _texts(raw: dict, file: Path, folder_name: str) -> tuple[str, str, dict]:
     for key, value in (("name", name), ("description", description)):
         if not isinstance(value, str):
             raise InputError(f"expected a text, got {value!r}", file=file, field=key)
-    sources = _table(raw, "sources", file, required=False)
+    sources = table(raw, "sources", file=file, required=False)
     return name, description, dict(sources)
 
 
@@ -268,17 +268,6 @@ def _with_vtypes(day_type: daytypes.DayType, additional_files) -> daytypes.DayTy
 
 # --- scenario.toml pieces ------------------------------------------------------------------
 
-def _table(raw: dict, key: str, file: Path, required: bool = True) -> dict:
-    value = raw.get(key, None)
-    if value is None:
-        if required:
-            raise InputError("missing table", file=file, field=key)
-        return {}
-    if not isinstance(value, dict):
-        raise InputError("expected a table", file=file, field=key)
-    return value
-
-
 def _existing(base: Path, rel: Any, file: Path, fieldname: str) -> Path:
     if not isinstance(rel, str) or not rel.strip():
         raise InputError(f"expected a file name, got {rel!r}", file=file, field=fieldname)
@@ -319,9 +308,9 @@ def _period(raw: dict, sumo: dict, cfg: SumoConfig | None, file: Path) -> tuple[
                            ("end_s", cfg.end_s if cfg else None)):
         if key in raw and key in sumo:
             raise InputError("given twice (top level and [sumo])", file=file, field=key)
-        table, where = (sumo, "sumo") if key in sumo else (raw, "")
-        if key in table:
-            out.append(number(table, key, file=file, where=where, minimum=0.0))
+        tab, where = (sumo, "sumo") if key in sumo else (raw, "")
+        if key in tab:
+            out.append(number(tab, key, file=file, where=where, minimum=0.0))
         elif cfg_value is not None:
             out.append(cfg_value)
         elif key == "begin_s":

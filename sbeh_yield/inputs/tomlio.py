@@ -60,6 +60,36 @@ def number(table: dict, key: str, *, file: Path | str, where: str = "", minimum:
     return value
 
 
+def table(doc: dict, key: str, *, file: Path | str, where: str = "", required: bool = True) -> dict:
+    """The sub-table ``doc[key]`` (``{}`` if absent and not ``required``); a missing or non-table
+    value is an :class:`InputError` naming ``file`` and the field."""
+    field = f"{where}.{key}" if where else key
+    value = doc.get(key, None)
+    if value is None:
+        if required:
+            raise InputError("missing table", file=file, field=field)
+        return {}
+    if not isinstance(value, dict):
+        raise InputError("expected a table", file=file, field=field)
+    return value
+
+
+def text(doc: dict, key: str, *, file: Path | str, where: str = "") -> str:
+    """A non-empty string from ``doc[key]``; anything else is an :class:`InputError`."""
+    v = doc.get(key)
+    if not isinstance(v, str) or not v.strip():
+        raise InputError("expected a non-empty string", file=file, field=f"{where}.{key}" if where else key)
+    return v
+
+
+def need_source(sources: dict, name: str, *, file: Path | str) -> None:
+    """An :class:`InputError` unless ``sources[name]`` is a non-empty string (every number a file
+    states needs its source)."""
+    s = sources.get(name)
+    if not isinstance(s, str) or not s.strip():
+        raise InputError("value has no source (add it to [sources])", file=file, field=f"sources.{name}")
+
+
 def resolve_path(p: Path, file, field: str | None) -> Path:
     """``p.resolve()`` of a file named in ``file``'s ``field``, with a symlink loop (or an
     unreadable link) as an :class:`InputError`."""

@@ -343,7 +343,7 @@ class _Report:
         share = (share / share.sum()).sort_values(ascending=False) if share.sum() > 0 else share
         rows = [[cell(k), ncell(100.0 * v)] for k, v in share.items()]
         return {"images": [image(fig.energy_by_class(c), "energy by vehicle class",
-                                 "Delivered energy per bump by vehicle class [kWh], mean of the seed-days.")],
+                                 "Delivered energy per bump by vehicle class [Wh] in the simulated part of a day, mean of the seed-days.")],
                 "tables": [table("Share of the delivered energy by vehicle class (all bumps)",
                                  ["vehicle class", "share [%]"], rows)]}
 

@@ -30,6 +30,11 @@ def _save(fig: Figure, path: str | Path) -> Path:
     return Path(path)
 
 
+def plain(text) -> str:
+    """``text`` as matplotlib draws it literally (``$`` escaped, no mathtext): ids, classes, devices."""
+    return str(text).replace("$", r"\$")
+
+
 def _need(df: pd.DataFrame, columns: list[str], what: str) -> None:
     require(df, columns, what=what)
 
@@ -46,10 +51,15 @@ def _top_bumps(values: pd.Series, n: int = MAX_LINES) -> list[str]:
 
 def plot_daily_profile(hourly: pd.DataFrame, path: str | Path, *,
                        column: str = "energy_delivered_wh") -> Path:
+    """:func:`daily_profile_figure` as a PNG file (atomic)."""
+    return _save(daily_profile_figure(hourly, column=column), path)
+
+
+def daily_profile_figure(hourly: pd.DataFrame, *, column: str = "energy_delivered_wh") -> Figure:
     """Energy per hour of the day [Wh] per bump: mean over days and seeds, P10-P90 band.
 
-    Partial hours (at the ends of the simulated window) are scaled to a full hour. At most
-    :data:`MAX_LINES` bumps are drawn, those with the most energy.
+    Partial hours (at the ends of the simulated window) are scaled to a full hour; hours never
+    simulated are gaps. At most :data:`MAX_LINES` bumps are drawn, those with the most energy.
     """
     _need(hourly, ["seed", "bump_id", "day", "hour", "duration_s", column], "hourly")
     fig = Figure(figsize=(9, 5), layout="constrained")
@@ -64,7 +74,7 @@ def plot_daily_profile(hourly: pd.DataFrame, path: str | Path, *,
         stats = pd.DataFrame({"mean": g.mean(), "p10": g.quantile(0.1), "p90": g.quantile(0.9)})
         stats = stats.reindex(range(24))
         x = stats.index.to_numpy() + 0.5
-        (line,) = ax.plot(x, stats["mean"], marker="o", ms=3, label=str(bump))
+        (line,) = ax.plot(x, stats["mean"], marker="o", ms=3, label=plain(bump))
         if samples > 1:
             ax.fill_between(x, stats["p10"], stats["p90"], color=line.get_color(), alpha=0.15,
                             linewidth=0)
@@ -84,12 +94,18 @@ def plot_daily_profile(hourly: pd.DataFrame, path: str | Path, *,
     ax.grid(alpha=0.3)
     if top:
         ax.legend(title="bump", fontsize="small", ncols=2)
-    return _save(fig, path)
+    return fig
 
 
 def plot_energy_by_class(class_budget: pd.DataFrame, path: str | Path, *,
                          column: str = "energy_delivered_wh") -> Path:
-    """Stacked bars per bump of the mean daily energy [Wh/day] by vehicle class.
+    """:func:`energy_by_class_figure` as a PNG file (atomic)."""
+    return _save(energy_by_class_figure(class_budget, column=column), path)
+
+
+def energy_by_class_figure(class_budget: pd.DataFrame, *, column: str = "energy_delivered_wh") -> Figure:
+    """Stacked bars per bump of the energy [Wh] by vehicle class in a simulated day (or window),
+    mean over the seed-days.
 
     The mean divides by the number of (seed, day) pairs in the table (all bumps together),
     so a day without traffic at one bump still counts for it.
@@ -112,20 +128,20 @@ def plot_energy_by_class(class_budget: pd.DataFrame, path: str | Path, *,
         for i, c in enumerate(classes):
             v = table[c].to_numpy()
             ax.barh(y, v, left=left, color=colours.get(c, f"C{(len(CLASS_ORDER) + i) % 10}"),
-                    label=c.replace("_", " "))
+                    label=plain(str(c).replace("_", " ")))
             left += v
         for yi, total in zip(y, left):
             ax.text(total, yi, f" {total:.3g}", va="center", fontsize="small")
-        ax.set_yticks(y, [str(b) for b in table.index])
+        ax.set_yticks(y, [plain(b) for b in table.index])
         ax.set_xlim(0, left.max() * 1.12 if left.max() > 0 else 1)
         ax.legend(title="vehicle class", fontsize="small", loc="lower right")
     what = {"energy_wh": "at the generator", "energy_load_wh": "to the load",
             "energy_delivered_wh": "delivered"}.get(column, column)
     ax.set_title(f"Energy by vehicle class per bump (energy {what}, mean of {samples} seed-day(s))")
-    ax.set_xlabel("energy per day [Wh/day]")
+    ax.set_xlabel("energy in the simulated part of a day [Wh]")
     ax.set_ylabel("bump")
     ax.grid(axis="x", alpha=0.3)
-    return _save(fig, path)
+    return fig
 
 
 def plot_soc(soc: pd.DataFrame, path: str | Path, *, seed: int | None = None) -> Path:

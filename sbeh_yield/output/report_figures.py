@@ -15,15 +15,10 @@ import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from sbeh_yield.output.plots import CLASS_ORDER
+from sbeh_yield.output.plots import daily_profile_figure, energy_by_class_figure, plain
 
 DPI = 100
 METRES_PER_DEG_LAT = 111_320.0  # mean length of a degree of latitude [m] (spherical Earth, R = 6378 km)
-
-
-def plain(text) -> str:
-    """``text`` as matplotlib draws it literally (``$`` escaped, no mathtext)."""
-    return str(text).replace("$", r"\$")
 
 
 def png_bytes(fig: Figure) -> bytes:
@@ -32,11 +27,6 @@ def png_bytes(fig: Figure) -> bytes:
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=DPI, metadata={"Software": None})
     return buf.getvalue()
-
-
-def _per_day(df: pd.DataFrame, column: str) -> pd.Series:
-    """``column`` scaled from the simulated part of each row to a full day."""
-    return df[column] * 86400.0 / df["duration_s"]
 
 
 def bump_map(bump_locations: pd.DataFrame, roads: pd.DataFrame | None, energy_kwh_per_day: pd.Series) -> bytes:
@@ -107,27 +97,8 @@ def _scale_bar(ax, metres_per_unit: float) -> None:
 
 
 def daily_profile(hourly: pd.DataFrame) -> bytes:
-    """Delivered energy per hour of the day [Wh] per bump, mean over seed-days.
-
-    ``hourly``: ``seed, bump_id, day, hour, duration_s, energy_delivered_wh``; partial hours are
-    scaled to a full hour; hours never simulated are left out (gaps).
-    """
-    df = hourly[hourly["duration_s"] > 0].copy()
-    df["per_hour"] = df["energy_delivered_wh"] * 3600.0 / df["duration_s"]
-    fig = Figure(figsize=(8.5, 4.2), layout="constrained")
-    ax = fig.add_subplot()
-    for bump, g in df.groupby("bump_id", sort=True):
-        m = g.groupby("hour")["per_hour"].mean().reindex(range(24))
-        ax.plot(m.index + 0.5, m.to_numpy(), marker="o", ms=4, label=plain(bump))
-    ax.set_xlim(0, 24)
-    ax.set_xticks(range(0, 25, 3))
-    ax.set_ylim(bottom=0)
-    ax.set_xlabel("hour of the day [h]")
-    ax.set_ylabel("delivered energy per hour [Wh]")
-    ax.grid(alpha=0.3)
-    if df["bump_id"].nunique():
-        ax.legend(title="bump", fontsize="small", ncols=2)
-    return png_bytes(fig)
+    """:func:`~sbeh_yield.output.plots.daily_profile_figure` of the delivered energy, as PNG bytes."""
+    return png_bytes(daily_profile_figure(hourly))
 
 
 def monthly_profile(monthly: pd.DataFrame) -> bytes:
@@ -150,31 +121,8 @@ def monthly_profile(monthly: pd.DataFrame) -> bytes:
 
 
 def energy_by_class(classes: pd.DataFrame) -> bytes:
-    """Stacked bars per bump: delivered energy [kWh/d] by vehicle class, mean over seed-days.
-
-    ``classes``: ``seed, bump_id, day, class_key, energy_delivered_wh``. Each (seed, day) counts
-    once; the energy is that of the simulated part of the day (not scaled).
-    """
-    samples = max(1, classes.groupby(["seed", "day"]).ngroups)
-    table = classes.pivot_table(index="bump_id", columns="class_key", values="energy_delivered_wh",
-                                aggfunc="sum", fill_value=0.0) / samples / 1000.0
-    fig = Figure(figsize=(8.5, 0.9 + 0.45 * max(3, len(table))), layout="constrained")
-    ax = fig.add_subplot()
-    order = [c for c in CLASS_ORDER if c in table.columns] + sorted(c for c in table.columns if c not in CLASS_ORDER)
-    colours = {c: f"C{i % 10}" for i, c in enumerate(CLASS_ORDER)}
-    y = np.arange(len(table))
-    left = np.zeros(len(table))
-    for i, c in enumerate(order):
-        v = table[c].to_numpy()
-        ax.barh(y, v, left=left, color=colours.get(c, f"C{(len(CLASS_ORDER) + i) % 10}"),
-                label=plain(str(c).replace("_", " ")))
-        left += v
-    ax.set_yticks(y, [plain(b) for b in table.index])
-    ax.set_xlabel("delivered energy [kWh] in the simulated part of a day")
-    ax.grid(axis="x", alpha=0.3)
-    if order:
-        fig.legend(*ax.get_legend_handles_labels(), title="vehicle class", fontsize="small", loc="outside right upper")
-    return png_bytes(fig)
+    """:func:`~sbeh_yield.output.plots.energy_by_class_figure` of the delivered energy, as PNG bytes."""
+    return png_bytes(energy_by_class_figure(classes))
 
 
 def loss_waterfall(losses: pd.DataFrame) -> bytes:
