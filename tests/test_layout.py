@@ -126,9 +126,9 @@ def test_every_table_lists_only_registered_columns_once():
         assert t.row and all(columns.VARIABLES[c].meaning for c in t.columns)
 
 
-def test_the_readme_report_tables_are_the_registry():
-    text = (repo_dir() / "README.md").read_text()
-    assert columns.readme_block() in text, "run: python -m sbeh_yield.columns --readme"
+def test_the_column_reference_is_the_registry():
+    text = (repo_dir() / "docs" / "columns.md").read_text()
+    assert columns.readme_block() in text, "run: python -m sbeh_yield.columns --docs"
 
 
 def test_an_unregistered_report_column_is_refused(tmp_path):
