@@ -19,6 +19,8 @@ from dataclasses import dataclass
 from typing import Iterable
 
 from sbeh_yield.errors import InputError
+from sbeh_yield.io import atomic_path
+from sbeh_yield.paths import repo_dir
 
 DTYPES = ("int64", "float64", "string", "bool")
 
@@ -533,8 +535,6 @@ def update_docs(text: str) -> str:
 def _main(argv: list[str] | None = None) -> int:
     import argparse
 
-    from sbeh_yield.paths import repo_dir
-
     p = argparse.ArgumentParser(prog="python -m sbeh_yield.columns", description="the column registry")
     what = p.add_mutually_exclusive_group()
     what.add_argument("--docs", "--readme", dest="docs", action="store_true",
@@ -544,7 +544,9 @@ def _main(argv: list[str] | None = None) -> int:
     args = p.parse_args(argv)
     path = repo_dir() / DOCS_PAGE
     if args.docs:
-        path.write_text(update_docs(path.read_text()))
+        text = update_docs(path.read_text())
+        with atomic_path(path) as tmp:
+            tmp.write_text(text)
         print(f"updated {path}")
     elif args.check:
         if readme_block() not in path.read_text():
