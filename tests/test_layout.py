@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from sbeh_yield import columns
+from sbeh_yield import bounds, columns
 from sbeh_yield.paths import repo_dir
 
 PACKAGE = Path(columns.__file__).resolve().parent
@@ -216,6 +216,11 @@ def test_every_table_lists_only_registered_columns_once():
 def test_the_column_reference_is_the_registry():
     text = (repo_dir() / "docs" / "columns.md").read_text()
     assert columns.readme_block() in text, "run: python -m sbeh_yield.columns --docs"
+
+
+def test_the_bounds_page_is_the_registry():
+    text = (repo_dir() / "docs" / "bounds.md").read_text()
+    assert bounds.table_markdown() in text, "paste sbeh_yield.bounds.table_markdown() into docs/bounds.md"
 
 
 def test_an_unregistered_report_column_is_refused(tmp_path):
