@@ -427,7 +427,7 @@ def check_budget_results(budget: pd.DataFrame) -> pd.DataFrame:
 
 
 def table_markdown() -> str:
-    """The bounds as a Markdown table (for the README)."""
+    """The bounds as a Markdown table (docs/bounds.md)."""
     lines = ["| input | error outside | warning outside | source |", "|---|---|---|---|"]
     for b in BOUNDS.values():
         lo = b.low if b.warn_low is None else b.warn_low
