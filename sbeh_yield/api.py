@@ -240,7 +240,7 @@ def harvest_counts(csv_path: str | Path, *, seed: int = 1, design: str | Path | 
 
     Parameters
     ----------
-    csv_path : counts CSV (format: README "Measured counts", :mod:`sbeh_yield.inputs.counts`).
+    csv_path : counts CSV (format: docs/usage.md "Measured counts", :mod:`sbeh_yield.inputs.counts`).
     seed : integer seed of the crossing draws and vehicle masses.
     design : design name or file (default ``paper-prototype``).
     drive : ``"mmr"`` or ``"rigid"``.

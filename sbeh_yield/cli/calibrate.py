@@ -19,14 +19,14 @@ def register(sub) -> None:
                                    "crossing, per phase or total); write the calibrated design and a plot.")
     p.add_argument("trace", metavar="TRACE", nargs="?", default=None,
                    help="CSV or Parquet (e.g. from crossing --trace): time_s and any of cover_disp_m, power_w, "
-                        "load_power_w, current_a, voltage_v (README: Calibration)")
+                        "load_power_w, current_a, voltage_v (docs/calibration.md)")
     p.add_argument("--observations", metavar="FILE", default=None,
-                   help="instead of a trace: summary observations, CSV or TOML (README: Calibration from "
+                   help="instead of a trace: summary observations, CSV or TOML (docs/calibration.md: Calibration from "
                         "summary figures)")
     p.add_argument("--design", default="paper-prototype", help="base design name in data/designs or a TOML path")
     p.add_argument("--fit", required=True, metavar="PARAM[,PARAM...]",
                    help="design parameters to fit, e.g. mechanical_damping_ratio,load_resistance_ohm "
-                        "(all names: README, Calibration to a measured trace)")
+                        "(all names: docs/calibration.md, Calibration to a measured trace)")
     p.add_argument("--speed-kmh", type=float, default=None, help="trace: vehicle speed over the bump [km/h]")
     p.add_argument("--axle-load-kg", type=float, default=None, help="trace: static load of the crossing axle [kg]")
     p.add_argument("--axle", default=None, help="trace: axle model (suspension, tire) in data/vehicles or a path "

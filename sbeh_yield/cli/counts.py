@@ -10,7 +10,7 @@ from sbeh_yield.harvest.constants import DRIVES
 def register(sub) -> None:
     p = sub.add_parser("counts", help="hourly counts by vehicle class (CSV) -> harvest, budgets, sizing, reports",
                        description="Draw crossings from measured hourly counts by vehicle class with speed "
-                                   "statistics (format: README, 'Measured counts'), harvest every axle, and "
+                                   "statistics (format: docs/usage.md, 'Measured counts'), harvest every axle, and "
                                    "write the same budgets, sizing and reports as 'sbeh-yield run'.")
     p.add_argument("file", help="counts CSV: hour,class,count and speed_mean_kmh,speed_sd_kmh or "
                                 "speed_p15_kmh,speed_p50_kmh,speed_p85_kmh [,bump_id]")
