@@ -10,14 +10,6 @@ import math
 from pathlib import Path
 
 from sbeh_yield.errors import InputError
-from sbeh_yield import bounds
-from sbeh_yield.inputs.design import load_design
-from sbeh_yield.inputs.measured_trace import read_trace
-from sbeh_yield.inputs.observations import read_observations
-from sbeh_yield.io import atomic_path
-from sbeh_yield.output.plots_calibration import plot_calibration, plot_observations
-from sbeh_yield.studies import calibrate as cal
-from sbeh_yield.studies.calibrate import ARRIVAL
 
 
 def register(sub) -> None:
@@ -27,14 +19,14 @@ def register(sub) -> None:
                                    "crossing, per phase or total); write the calibrated design and a plot.")
     p.add_argument("trace", metavar="TRACE", nargs="?", default=None,
                    help="CSV or Parquet (e.g. from crossing --trace): time_s and any of cover_disp_m, power_w, "
-                        "load_power_w, current_a, voltage_v (README: Calibration)")
+                        "load_power_w, current_a, voltage_v (docs/calibration.md)")
     p.add_argument("--observations", metavar="FILE", default=None,
-                   help="instead of a trace: summary observations, CSV or TOML (README: Calibration from "
+                   help="instead of a trace: summary observations, CSV or TOML (docs/calibration.md: Calibration from "
                         "summary figures)")
     p.add_argument("--design", default="paper-prototype", help="base design name in data/designs or a TOML path")
     p.add_argument("--fit", required=True, metavar="PARAM[,PARAM...]",
                    help="design parameters to fit, e.g. mechanical_damping_ratio,load_resistance_ohm "
-                        "(all names: README, Calibration to a measured trace)")
+                        "(all names: docs/calibration.md, Calibration to a measured trace)")
     p.add_argument("--speed-kmh", type=float, default=None, help="trace: vehicle speed over the bump [km/h]")
     p.add_argument("--axle-load-kg", type=float, default=None, help="trace: static load of the crossing axle [kg]")
     p.add_argument("--axle", default=None, help="trace: axle model (suspension, tire) in data/vehicles or a path "
@@ -58,6 +50,8 @@ TRACE_ONLY = (("speed_kmh", "--speed-kmh"), ("axle_load_kg", "--axle-load-kg"), 
 
 
 def run(args) -> int:
+    from sbeh_yield.inputs.design import load_design
+    from sbeh_yield.studies import calibrate as cal
 
     if (args.trace is None) == (args.observations is None):
         raise InputError("give a TRACE or --observations FILE (one of them)", field="TRACE")
@@ -72,6 +66,7 @@ def run(args) -> int:
         for name, flag in TRACE_ONLY + (("bootstrap", "--bootstrap"),):
             if getattr(args, name) not in (None, 0):
                 raise InputError("only with a TRACE: each observation gives its own", field=flag)
+        from sbeh_yield.inputs.observations import read_observations
 
         params = cal.parse_fit(args.fit, field="--fit")
         load_design(args.design)
@@ -82,6 +77,8 @@ def run(args) -> int:
         print_observations(result, args)
         print("wrote " + ", ".join(str(p) for p in written))
         return 0
+    from sbeh_yield import bounds
+    from sbeh_yield.inputs.measured_trace import read_trace
 
     for value, flag in ((args.speed_kmh, "--speed-kmh"), (args.axle_load_kg, "--axle-load-kg")):
         if value is None:
@@ -111,6 +108,9 @@ def write_outputs(result, out: Path, *, trace_name: str, speed_kmh: float | None
     every one of them is written (nothing is left half-written)."""
     from contextlib import ExitStack
 
+    from sbeh_yield.io import atomic_path
+    from sbeh_yield.output.plots_calibration import plot_calibration, plot_observations
+    from sbeh_yield.studies.calibrate import ARRIVAL
 
     base = result.design.name
     toml_path = out / f"{base}-calibrated.toml"

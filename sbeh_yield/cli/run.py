@@ -9,12 +9,6 @@ from pathlib import Path
 from sbeh_yield.batch.engine import ENGINES
 from sbeh_yield.errors import InputError
 from sbeh_yield.harvest.constants import DRIVES
-from sbeh_yield.inputs.clock import HOW_TO_STATE
-from sbeh_yield.inputs.weather import read_irradiation
-from sbeh_yield.batch.accounting import summary_line
-from sbeh_yield.batch.run import run_scenario
-from sbeh_yield.output.reports import check_out, report_names, write_reports
-from sbeh_yield.results import CLIPPED_SHOWN_SHARE, RunResult, bump_table, bump_table_json, year_table
 
 
 def register(sub) -> None:
@@ -92,6 +86,7 @@ def print_bump_table(table) -> None:
     converter's ratings clip is shown where it is above 1 % of the load-side energy."""
     import pandas as pd
 
+    from sbeh_yield.results import CLIPPED_SHOWN_SHARE
 
     table = table.copy()
     shown = table["clipped_share"] > CLIPPED_SHOWN_SHARE if "clipped_share" in table else None
@@ -115,6 +110,8 @@ def print_bump_table(table) -> None:
               "chopper burns below the converter's start-up voltage or above its ratings; share of the converter's "
               "energy plus it; per limit in daily.parquet and report.html; docs/physics.md, Rated chain)")
     if unexpanded:
+        from sbeh_yield.inputs.clock import HOW_TO_STATE
+
         print(f"(a window shorter than a day without a clock: as simulated, not expanded to a day; {HOW_TO_STATE})")
     if "profile" in table:
         print(f"(a window shorter than a day: per day is the window expanded by the hourly profile "
@@ -125,6 +122,7 @@ def print_year_table(result) -> None:
     """The year per bump, when every day type of the scenario ran."""
     import pandas as pd
 
+    from sbeh_yield.results import year_table
 
     year = year_table(result)
     if year is None:
@@ -139,6 +137,9 @@ def print_year_table(result) -> None:
 
 
 def run(args) -> int:
+    from sbeh_yield.batch.run import run_scenario
+    from sbeh_yield.output.reports import check_out, report_names, write_reports
+    from sbeh_yield.results import RunResult, bump_table, bump_table_json
 
     progress = Progress(args.quiet)
     t0 = time.perf_counter()
@@ -147,6 +148,8 @@ def run(args) -> int:
     store = Path(args.store) if args.store else Path(args.out) / "units"
     check_out(args.out, report_names(RunResult, not args.no_plots), store=store)
     if args.irradiation and not args.no_plots:  # bad weather is refused before the work, not after it
+        from sbeh_yield.inputs.weather import read_irradiation
+
         read_irradiation(args.irradiation)
     result = run_scenario(args.scenario, seeds=args.seeds, design=args.design, drive=args.drive,
                           progress=progress, begin_s=args.begin_s, end_s=args.end_s,
@@ -157,6 +160,7 @@ def run(args) -> int:
                   f"{len(result.crossings):,} crossings, {len(result.axles):,} axles in "
                   f"{time.perf_counter() - t0:.1f} s")
     if not args.quiet:
+        from sbeh_yield.batch.accounting import summary_line
 
         print(summary_line(result.provenance["traffic"]), file=sys.stderr)
     paths = write_reports(result, args.out, plots=not args.no_plots, quiet=args.quiet,

@@ -60,7 +60,7 @@ from sbeh_yield.inputs.design import Design, load_design
 from sbeh_yield.inputs.validate import check_seed, check_seed_count
 from sbeh_yield.inputs.csvtable import LINE, read_csv_table
 from sbeh_yield.inputs.sumocfg import SumoConfig, read_sumocfg
-from sbeh_yield.inputs.tomlio import check_keys, load_toml, number, resolve_path
+from sbeh_yield.inputs.tomlio import check_keys, load_toml, number, resolve_path, table
 from sbeh_yield.inputs.vehicles import check_vtypes
 from sbeh_yield.inputs.design import available_designs
 from sbeh_yield.paths import data_dir
@@ -181,7 +181,7 @@ def load_scenario(path: str | Path) -> Scenario:
     types = daytypes.parse_day_types(raw.get("day_types"), file=toml_path, folder=base, calendar=clock is not None)
     if clock is not None:
         types = _calendar_day_types(types, clock, toml_path)
-    sumo = _table(raw, "sumo", toml_path)
+    sumo = table(raw, "sumo", file=toml_path)
     check_keys(sumo, _SUMO_KEYS, file=toml_path, where="sumo")
 
     cfg = None
@@ -206,9 +206,9 @@ def load_scenario(path: str | Path) -> Scenario:
     step = cfg.step_length_s if cfg is not None else 1.0
     ballistic = cfg.ballistic if cfg is not None else False
 
-    seeds = _seeds(_table(raw, "run", toml_path, required=False), cfg, toml_path)
+    seeds = _seeds(table(raw, "run", file=toml_path, required=False), cfg, toml_path)
 
-    btab = _table(raw, "bumps", toml_path)
+    btab = table(raw, "bumps", file=toml_path)
     check_keys(btab, _BUMP_KEYS, file=toml_path, where="bumps")
     settings = _settings(btab, toml_path)
     if "file" not in btab:
@@ -266,9 +266,9 @@ def _calendar_day_types(types: dict, clock: Clock, file: Path) -> dict:
 
 def _weather_file(raw: dict, base: Path, file: Path) -> Path | None:
     """``[weather] file`` (relative to the scenario folder), checked to exist (read when the report is made)."""
-    table = _table(raw, "weather", file, required=False)
-    check_keys(table, {"file"}, file=file, where="weather")
-    return _existing(base, table["file"], file, "weather.file") if "file" in table else None
+    weather = table(raw, "weather", file=file, required=False)
+    check_keys(weather, {"file"}, file=file, where="weather")
+    return _existing(base, weather["file"], file, "weather.file") if "file" in weather else None
 
 
 def _texts(raw: dict, file: Path, folder_name: str) -> tuple[str, str, dict]:
@@ -277,7 +277,7 @@ def _texts(raw: dict, file: Path, folder_name: str) -> tuple[str, str, dict]:
     for key, value in (("name", name), ("description", description)):
         if not isinstance(value, str):
             raise InputError(f"expected a text, got {value!r}", file=file, field=key)
-    sources = _table(raw, "sources", file, required=False)
+    sources = table(raw, "sources", file=file, required=False)
     return name, description, dict(sources)
 
 
@@ -324,17 +324,6 @@ def _with_vtypes(day_type: daytypes.DayType, additional_files) -> daytypes.DayTy
 
 # --- scenario.toml pieces ------------------------------------------------------------------
 
-def _table(raw: dict, key: str, file: Path, required: bool = True) -> dict:
-    value = raw.get(key, None)
-    if value is None:
-        if required:
-            raise InputError("missing table", file=file, field=key)
-        return {}
-    if not isinstance(value, dict):
-        raise InputError("expected a table", file=file, field=key)
-    return value
-
-
 def _existing(base: Path, rel: Any, file: Path, fieldname: str) -> Path:
     if not isinstance(rel, str) or not rel.strip():
         raise InputError(f"expected a file name, got {rel!r}", file=file, field=fieldname)
@@ -375,9 +364,9 @@ def _period(raw: dict, sumo: dict, cfg: SumoConfig | None, file: Path) -> tuple[
                            ("end_s", cfg.end_s if cfg else None)):
         if key in raw and key in sumo:
             raise InputError("given twice (top level and [sumo])", file=file, field=key)
-        table, where = (sumo, "sumo") if key in sumo else (raw, "")
-        if key in table:
-            out.append(number(table, key, file=file, where=where, minimum=0.0))
+        tab, where = (sumo, "sumo") if key in sumo else (raw, "")
+        if key in tab:
+            out.append(number(tab, key, file=file, where=where, minimum=0.0))
         elif cfg_value is not None:
             out.append(cfg_value)
         elif key == "begin_s":
