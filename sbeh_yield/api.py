@@ -63,7 +63,8 @@ def run(scenario_dir: str | Path, seeds: int | None = None, design: str | None =
     design : design name or file for every bump (default: each bump's own).
     drive : ``"mmr"`` or ``"rigid"``.
     begin_s, end_s : simulated period [s] (default: the scenario's).
-    **options : passed on to ``run_scenario`` (``day_types``, ``engine``, ``workers``, ``store``, ...).
+    **options : passed on to ``run_scenario`` (``day_types``, ``engine``, ``workers``, ``store``, the clock's
+        ``start``, ``timezone``, ``country``, ...).
 
     Returns
     -------
