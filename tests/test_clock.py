@@ -270,3 +270,22 @@ def test_stated_days_a_year_that_are_not_the_calendars_keep_the_year_from_being_
     tables, notes = on_calendar({"hourly": pd.DataFrame()}, sc, sc.run_clock(), [sc.day_types["weekday"]], 0.0, 86400.0)
     assert "year_hourly" not in tables and any("weekday: 251 stated, 261 in 2026" in n for n in notes)
     assert any("assumed" in n for n in notes)
+
+
+def test_the_report_states_the_clock_it_used(peak_tmp, tmp_path):
+    from sbeh_yield.output.reports import write_reports
+
+    run = _peak(peak_tmp, "2026-03-10T08:00")
+    write_reports(run, tmp_path)
+    html = (tmp_path / "report.html").read_text()
+    assert "simulation time 0 s = 2026-03-10T08:00:00+01:00 (Europe/Rome, public holidays of IT" in html
+    assert "stated in scenario.toml [clock]" in html
+
+
+def test_an_assumed_clock_is_said_in_the_notes():
+    from sbeh_yield.batch.run import on_calendar
+
+    sc = load_scenario(CAMPUS)
+    _, notes = on_calendar({}, sc, sc.run_clock(), [sc.day_types["weekday"]], 25200.0, 32400.0)
+    assert notes[0].startswith("Clock: simulation time 0 s = 2026-01-05T00:00:00+00:00") and "assumed" in notes[0]
+    assert "weekday on 2026-01-05 (Monday)" in notes[0]

@@ -84,10 +84,13 @@ def test_the_fanned_out_assessment_is_the_one_call_assessment(serial, pooled):
     one, _ = assess(b.axles, b.hourly, b.daily, begin_s=BATCH["begin_s"], end_s=BATCH["end_s"], drive="mmr",
                     uncertainty=sc.uncertainty, traffic_factors=sc.traffic_factors, hourly_profile=sc.hourly_profile,
                     day_types={n: sc.day_types[n] for n in b.day_types_run})
+    def unstamped(df):  # the batch places its tables on the clock (window_begin_local, ...); assess() has none
+        return df.drop(columns=[c for c in df.columns if c.endswith("_local")])
+
     for name in ASSESSMENT:
         assert len(getattr(b, name)), name
-        pd.testing.assert_frame_equal(getattr(b, name), one[name], obj=name, check_exact=True)
-        pd.testing.assert_frame_equal(getattr(a, name), one[name], obj=name, check_exact=True)
+        pd.testing.assert_frame_equal(unstamped(getattr(b, name)), one[name], obj=name, check_exact=True)
+        pd.testing.assert_frame_equal(unstamped(getattr(a, name)), one[name], obj=name, check_exact=True)
 
 
 def test_a_bump_at_a_time_is_the_sensitivity_of_all_bumps(pooled):
