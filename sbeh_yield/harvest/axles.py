@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield import bounds
-from sbeh_yield.harvest import layout  # the kernel (numba) is imported where axles are harvested
+from sbeh_yield.harvest import compiling, layout  # the kernel (numba) is imported where axles are harvested
 from sbeh_yield.inputs.design import Design, load_design
 from sbeh_yield.errors import InputError
 from sbeh_yield.harvest.constants import DEFAULT_STEP_PER_OMEGA, DRIVES, MIN_SPEED_MPS, TIRES  # noqa: F401 (re-exported)
@@ -258,11 +258,14 @@ def harvest(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | None =
     table = np.stack([design_params(d) for d in design_list])
     from sbeh_yield.harvest import kernel
 
-    out_sorted = kernel.simulate_streams(offsets, np.ascontiguousarray(table[design_idx]),
-                                         np.full(len(counts), drive == "mmr"), np.ascontiguousarray(time_s[order]),
-                                         np.ascontiguousarray(speed[order]), np.ascontiguousarray(params[order]),
-                                         float(step_per_omega))
-    result = _with_results(axles, kernel.unsort_columns(out_sorted, order), design_list, design_idx[unit_id])
+    tire_model = "enveloping tire" if np.any(params[:, layout.A_PATCH] > 0.0) else "point tire"
+    with compiling.notice(tire_model):
+        out_sorted = kernel.simulate_streams(offsets, np.ascontiguousarray(table[design_idx]),
+                                             np.full(len(counts), drive == "mmr"), np.ascontiguousarray(time_s[order]),
+                                             np.ascontiguousarray(speed[order]), np.ascontiguousarray(params[order]),
+                                             float(step_per_omega))
+        columns = kernel.unsort_columns(out_sorted, order)
+    result = _with_results(axles, columns, design_list, design_idx[unit_id])
     # the model chain's output check (sbeh_yield.bounds.check_axle_results): a defect raises
     return bounds.check_axle_results(result, stroke_m=table[design_idx, layout.D_X][unit_id])
 
@@ -340,8 +343,9 @@ def crossing_trace(design: Design, axle: Mapping[str, float], speed_mps: float, 
     from sbeh_yield.harvest import kernel
 
     params = np.array([[float(axle[c]) for c in AXLE_PARAM_COLUMNS] + [float(axle.get(CONTACT_LENGTH_COLUMN, 0.0))]])
-    out, trace = kernel.trace_stream(design_params(design), drive == "mmr", np.zeros(1), np.array([speed_mps]),
-                                     params, float(step_per_omega), 200_000)
+    with compiling.notice("enveloping tire" if params[0, layout.A_PATCH] > 0.0 else "point tire"):
+        out, trace = kernel.trace_stream(design_params(design), drive == "mmr", np.zeros(1), np.array([speed_mps]),
+                                         params, float(step_per_omega), 200_000)
     results = dict(zip(layout.OUTPUT_NAMES, (float(x) for x in out[0])))
     results["bottomed_out"] = bool(out[0, layout.O_BOTTOMED] > 0.5)
     limits = rated_chain_columns(out[:, layout.O_ENERGY], out[:, layout.O_BUS_ENERGY], out[:, layout.O_CLIPPED],

@@ -1,0 +1,46 @@
+"""One line on stderr when the harvest kernel compiles: the first run on a machine waits for it.
+
+numba compiles the kernel on its first use with each tire model and keeps the machine code in its
+cache (``__pycache__`` beside ``kernel.py``, or ``$NUMBA_CACHE_DIR``); later runs load it in well
+under a second. A compile is what numba's ``numba:compile`` event marks (a cache load is not),
+so the line appears only when a compile really starts, once per process.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import sys
+from typing import Iterator
+
+_said = False
+
+
+def _say(what: str) -> None:
+    global _said
+    if not _said:
+        _said = True
+        print(f"sbeh-yield: compiling the harvest kernel for the {what} (once per machine: later runs load it "
+              "from numba's cache)", file=sys.stderr, flush=True)
+
+
+@contextlib.contextmanager
+def notice(what: str) -> Iterator[None]:
+    """Within the block, say once on stderr that the kernel compiles, if numba compiles anything."""
+    from numba.core import event
+
+    class _Listener(event.Listener):
+        def on_start(self, ev):
+            _say(what)
+
+        def on_end(self, ev):
+            pass
+
+    listener = _Listener()
+    event.register("numba:compile", listener)
+    try:
+        yield
+    finally:
+        event.unregister("numba:compile", listener)
+
+
+__all__ = ["notice"]
