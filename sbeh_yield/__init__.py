@@ -1,7 +1,7 @@
 """sbeh-yield: energy yield of speed-bump energy harvesters under SUMO traffic."""
 
 #: The package's version, the one place it is written (pyproject.toml reads it from here:
-#: ``[tool.hatch.version]``); importlib.metadata would cost every run 0.06-0.1 s of imports.
+#: ``[tool.hatch.version]``); importlib.metadata would cost every run its imports (benchmarks/README.md).
 __version__ = "0.1.0"
 
 from sbeh_yield.errors import InputError  # noqa: E402

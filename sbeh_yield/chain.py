@@ -157,7 +157,7 @@ class ModelChain:
 
     def warm_up(self) -> None:
         """Run every step once on one made-up car axle on the first bump, results discarded:
-        numba loads the compiled kernels (0.5-1 s the first time in a process) and the steps'
+        numba loads the compiled kernels (benchmarks/README.md says how long) and the steps'
         modules are imported. The traffic layer calls it while SUMO runs in a forked child."""
         if not self.designs:
             return

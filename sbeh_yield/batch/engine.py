@@ -181,7 +181,7 @@ class LocalEngine:
             yield _run_here
             return
         import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor  # 0.03 s: only for a pool
+        from concurrent.futures import ProcessPoolExecutor  # only for a pool
 
         n = self.size(n_units)
         pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"),

@@ -48,7 +48,7 @@ from sbeh_yield.traffic.layer import run_traffic
 #: The traffic tables a unit keeps in the store before its harvest.
 TRAFFIC_PARTS = ("crossings", "axles")
 #: Shortest period [s] worth a forked SUMO: beside it this process loads the harvest kernel
-#: (numba, 0.5-0.6 s on the 2-core VM) and parses the output; SUMO's time in a shorter period
+#: (numba; benchmarks/README.md) and parses the output; SUMO's time in a shorter period
 #: is mostly its network load, and such a period rarely has an axle to harvest (an empty one
 #: has none: the kernel would be loaded for nothing).
 FORK_MIN_PERIOD_S = 60.0

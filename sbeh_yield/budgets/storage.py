@@ -19,8 +19,7 @@ start at or above ``hi`` returns to ``hi``) else ``lo``.
 The hour-by-hour run (:func:`simulate_storage`) loops over the hours with numpy operations
 across the batch, in the floating-point order of :func:`storage_step`: a series gives the same
 bits in a batch as alone. No numba here: a process that sizes devices without harvesting (an
-empty period, ``sbeh_yield.api.size`` on stored budgets) does not pay numba's first use
-(0.4 s), and batching all of a run's series keeps the per-hour numpy overhead shared.
+empty period, ``sbeh_yield.api.size`` on stored budgets) does not pay numba's first use, and batching all of a run's series keeps the per-hour numpy overhead shared.
 """
 
 from __future__ import annotations

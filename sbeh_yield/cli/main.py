@@ -91,7 +91,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def command_line() -> None:
     """The ``sbeh-yield`` program: :func:`main`, then exit without the interpreter's last garbage
-    collections over every object pandas, numba and SUMO made (0.2 s of a run's exit, measured;
+    collections over every object pandas, numba and SUMO made (measured in benchmarks/README.md;
     everything is written and closed by then, and ``atexit`` work still runs). Not in :func:`main`,
     which tests and notebooks call: there frozen garbage would never be freed."""
     code = main()

@@ -122,7 +122,7 @@ def sumo_template() -> tuple[dict[str, OptionSpec], dict[str, str]]:
     """Every option of the installed ``sumo`` (``sumo --save-template``) and its synonyms.
 
     Returns ``({name: OptionSpec}, {synonym or name: name})``. Kept in the cache folder as
-    JSON, keyed by the binary's path, size and modification time (0.05 s a run otherwise).
+    JSON, keyed by the binary's path, size and modification time (asking SUMO costs every run otherwise).
     """
 
     installed.sumo_home()

@@ -18,19 +18,15 @@ Time base: SUMO's instant loops and FCD; SUMO's E1 loops report the same entry o
 (tested). Counts per (bump, lane) equal an E1 loop's ``nVehEntered`` at the same place.
 
 The records are parsed incrementally while SUMO runs (:func:`parse_records`: vectorized over
-the bytes, quote positions and Arrow casts, 0.06 s for a day's 9 MB where a regular
-expression took 0.3 s). Finished crossings go to a scratch file; the tables are built once,
+the bytes, quote positions and Arrow casts, several times faster than a regular expression:
+benchmarks/README.md). Finished crossings go to a scratch file; the tables are built once,
 after SUMO has closed and its freed heap has gone back to the system, so the peak memory does
 not grow with the period. Where the caller asks for it (``fork_sumo``), libsumo steps in a
 forked child and this process parses on the other core meanwhile
 (:func:`sbeh_yield.traffic.driver.run_sumo`).
 
-Speed (``benchmarks/traffic.py``, the district scenario, 2-core VM): a day takes 1.035 of the
-plain ``sumo`` binary's instructions, less than the binary writing the same instant loops
-(1.054: SUMO's XML writer, about 31,000 instructions a record, 65,000 records a day; its CSV
-writer costs more, and 1.28's Parquet output into the one shared file keeps one detector's
-rows). Wall times on that VM: 1.07-1.20 of plain SUMO, libsumo's own being a few % above the
-binary's. The layer's own work is about 0.1 s a day beside the parsing (0.4 s a day).
+Speed: ``benchmarks/traffic.py`` measures the layer against the plain ``sumo`` binary; its figures
+are in benchmarks/README.md.
 """
 
 from __future__ import annotations
