@@ -75,21 +75,37 @@ CALMING_FILE = "traffic_calming.toml"
 
 @dataclass(frozen=True)
 class Demand:
-    """Generated traffic: ``hours`` simulated [h], ``vehicles_per_hour`` [1/h] of which the
-    shares ``truck_share`` and ``bus_share`` [1] are trucks and buses, the rest cars."""
+    """Generated traffic over ``hours`` [h] from ``begin_hour`` (0-23) of the simulation clock.
+
+    ``vehicles_per_hour`` [1/h] given: uniform random trips, ``truck_share`` and ``bus_share``
+    [1] of them trucks and buses. None (default): demand per street by its OSM road class
+    (:mod:`sbeh_yield.inputs.road_demand`), or from counts where the build is given them.
+    """
 
     hours: float = 1.0
-    vehicles_per_hour: float = 600.0
+    vehicles_per_hour: float | None = None
     truck_share: float = 0.10
     bus_share: float = 0.02
     seed: int = 1
+    #: Hour of the day the window starts [h]: the morning peak (7-8 h of the urban-weekday
+    #: profile, data/hourly_profiles.toml) unless counts set it.
+    begin_hour: int = 7
+
+    @property
+    def begin_s(self) -> float:
+        return self.begin_hour * 3600.0
+
+    @property
+    def end_s(self) -> float:
+        return self.begin_s + self.hours * 3600.0
 
     def check(self) -> None:
         """Raise :class:`InputError` naming the option for an impossible value."""
         for name, value, ok in (
                 ("--hours", self.hours, self.hours > 0 and math.isfinite(self.hours)),
-                ("--vehicles-per-hour", self.vehicles_per_hour,
-                 self.vehicles_per_hour > 0 and math.isfinite(self.vehicles_per_hour)),
+                ("--vehicles-per-hour", self.vehicles_per_hour, self.vehicles_per_hour is None or (
+                    self.vehicles_per_hour > 0 and math.isfinite(self.vehicles_per_hour))),
+                ("--begin-hour", self.begin_hour, 0 <= self.begin_hour <= 23),
                 ("--truck-share", self.truck_share, 0 <= self.truck_share <= 1),
                 ("--bus-share", self.bus_share, 0 <= self.bus_share <= 1),
                 ("--seed", self.seed, self.seed >= 0)):
@@ -132,6 +148,9 @@ class OsmBuild:
     trips: dict[str, int]
     routes: int
     wall_s: dict[str, float] = field(default_factory=dict)
+    #: How the demand was made ("counts", "road_class", "random") and what it could not meet.
+    demand_mode: str = "random"
+    demand_notes: list[str] = field(default_factory=list)
 
 
 # --- the crossing speeds table -----------------------------------------------------------------
@@ -323,7 +342,7 @@ def build_demand(net: Path, demand: Demand, folder: Path, extract: Path) -> tupl
     """
     from sbeh_yield import sumo as installed
 
-    end_s = demand.hours * 3600.0
+    begin_s, end_s = demand.begin_s, demand.end_s
     vtypes = write_vtypes(folder / "vtypes.add.xml")
     random_trips = installed.sumo_home() / "tools" / "randomTrips.py"
     jobs = {}
@@ -335,7 +354,7 @@ def build_demand(net: Path, demand: Demand, folder: Path, extract: Path) -> tupl
             jobs[key] = (out, [
                 sys.executable, str(random_trips), "-n", net.name, "-o", out.name,
                 "-r", f"trips.{key}.rou.xml", "--duarouter-additional-files", vtypes.name,
-                "-b", "0", "-e", repr(end_s), "--period", repr(3600.0 / per_hour),
+                "-b", repr(begin_s), "-e", repr(end_s), "--period", repr(3600.0 / per_hour),
                 "--seed", str(demand.seed * 10 + k), "--prefix", key, "--vclass", CLASSES[key],
                 "--trip-attributes", f'type="{key}"', "--fringe-factor", repr(FRINGE_FACTOR),
                 "--min-distance", repr(MIN_TRIP_DISTANCE_M)])
@@ -349,7 +368,7 @@ def build_demand(net: Path, demand: Demand, folder: Path, extract: Path) -> tupl
           ",".join(p.name for p in trip_files), "--additional-files", vtypes.name,
           "--vtype-output", os.devnull, "-o", routes.name, "--ignore-errors", "true",
           "--seed", str(demand.seed), "--no-step-log", "true", "--no-warnings", "true",
-          "--begin", "0", "--end", repr(end_s)], "duarouter", extract, folder)
+          "--begin", repr(begin_s), "--end", repr(end_s)], "duarouter", extract, folder)
     for p in [*trip_files, *folder.glob("trips.*.rou.xml"), *folder.glob("*.alt.xml")]:
         p.unlink()
     routed = sum(1 for _, el in ET.iterparse(routes) if el.tag == "vehicle")
@@ -456,10 +475,20 @@ def place_devices(devices: list[Device], net, speeds: dict[str, float], extract:
 
 # --- the scenario folder -----------------------------------------------------------------------
 
-def _scenario_toml(demand: Demand, extract: Path) -> str:
+def _scenario_toml(demand: Demand, extract: Path, built=None) -> str:
+    if built is None:
+        what = (f"randomTrips.py + duarouter, {demand.vehicles_per_hour:g}\n# vehicles/h ({demand.truck_share:g} "
+                f"trucks, {demand.bus_share:g} buses), seed {demand.seed}.")
+    else:
+        what = (f"routeSampler.py over randomTrips.py + duarouter candidates,\n# "
+                f"{'matching the counts of ' + Path(built.files['counts']).name if built.mode == 'counts' else 'each street by its OSM road class'}"
+                f", seed {demand.seed}.")
+    extra = "" if built is None else built.toml
+    if built is not None and built.mode == "road_class":
+        extra += ('\n[sources]\n"uncertainty.demand_pct" = "data/road_class_demand.toml: the spread of the AADT '
+                  'range of the bumps\' road classes (FHWA 2013 Table 3-5), uniform -> (high - low) / (2 sqrt 3) / middle"\n')
     return f"""# Built by `sbeh-yield osm` from {extract.name} (OpenStreetMap data (c) OpenStreetMap
-# contributors, ODbL 1.0). Demand: randomTrips.py + duarouter, {demand.vehicles_per_hour:g}
-# vehicles/h ({demand.truck_share:g} trucks, {demand.bus_share:g} buses), seed {demand.seed}.
+# contributors, ODbL 1.0). Demand: {what}
 name = "{extract.name.split('.')[0]}"
 
 [sumo]
@@ -470,15 +499,15 @@ file = "bumps.csv"
 
 [run]
 seeds = [{demand.seed}]
-"""
+""" + extra
 
 
 def _write_config(folder: Path, demand: Demand) -> Path:
     from sbeh_yield.inputs.sumocfg import write_config
 
     return write_config({"net-file": "net.xml", "route-files": "routes.rou.xml",
-                         "additional-files": "vtypes.add.xml", "begin": "0",
-                         "end": repr(demand.hours * 3600.0), "seed": str(demand.seed)},
+                         "additional-files": "vtypes.add.xml", "begin": repr(demand.begin_s),
+                         "end": repr(demand.end_s), "seed": str(demand.seed)},
                         folder / "osm.sumocfg")
 
 
@@ -494,7 +523,8 @@ def _usual_permissions(folder: Path) -> None:
 
 def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand(), *,
                    tolerance_m: float = TOLERANCE_M, design: str = DEFAULT_DESIGN,
-                   calming_file: str | Path | None = None) -> OsmBuild:
+                   calming_file: str | Path | None = None, counts: str | Path | None = None,
+                   window: tuple[int, int] | None = None, station_radius_m: float | None = None) -> OsmBuild:
     """Build a scenario folder ``out`` from an OpenStreetMap extract (``.osm``, ``.osm.gz``).
 
     See the module docstring for what is built. ``out`` must not exist or be empty; the folder
@@ -537,15 +567,22 @@ def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand
             raise InputError(f"no traffic-calming device to put a bump on ({named})",
                              file=extract, field="traffic_calming")
         t0 = time.perf_counter()
-        trips, routed = build_demand(net_file, demand, tmp, extract)
+        built = _sampled_demand(net_file, net, bumps, demand, tmp, extract, counts, window, station_radius_m)
+        if built is None:
+            trips, routed = build_demand(net_file, demand, tmp, extract)
+        else:
+            demand, trips, routed = built.demand, dict(built.vehicles), sum(built.vehicles.values())
         wall["demand_s"] = time.perf_counter() - t0
         write_csv_table(bumps, tmp / "bumps.csv")
         _write_config(tmp, demand)
-        (tmp / "scenario.toml").write_text(_scenario_toml(demand, extract), encoding="utf-8")
+        (tmp / "scenario.toml").write_text(_scenario_toml(demand, extract, built), encoding="utf-8")
         (tmp / "osm_build.json").write_text(json.dumps({
             "extract": str(extract), "demand": asdict(demand), "tolerance_m": tolerance_m,
             "typemaps": list(TYPEMAPS), "netconvert_options": list(NETCONVERT_OPTIONS),
             "crossing_speeds_kmh": speeds, "trips": trips, "routed_vehicles": routed,
+            "demand_mode": "random" if built is None else built.mode,
+            "demand_notes": [] if built is None else built.notes,
+            "demand_files": {} if built is None else built.files,
             "bumps": bumps.to_dict("records"),
             "skipped": [{"osm_id": i, "reason": r} for i, r in skipped],
             "licence": "OpenStreetMap data (c) OpenStreetMap contributors, ODbL 1.0"},
@@ -560,7 +597,34 @@ def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand
     finally:
         if tmp.exists():
             shutil.rmtree(tmp, ignore_errors=True)
-    return OsmBuild(out, bumps, skipped, trips, routed, wall)
+    return OsmBuild(out, bumps, skipped, trips, routed, wall, "random" if built is None else built.mode,
+                    [] if built is None else built.notes)
+
+
+def _sampled_demand(net_file: Path, net, bumps, demand: Demand, folder: Path, extract: Path, counts, window,
+                    station_radius_m):
+    """Routes from counts (``counts`` given) or by road class (no ``vehicles_per_hour``); None: random trips."""
+    from sbeh_yield.budgets.profiles import parse_hourly_profile
+    from sbeh_yield.inputs import osm_demand
+    from sbeh_yield.inputs.stations import STATION_RADIUS_M
+    from sbeh_yield.inputs.vehicles import load_vehicle_classes
+
+    if counts is None and (window is not None or station_radius_m is not None):
+        raise InputError("needs --counts", field="--window" if window is not None else "--station-radius-m")
+    if counts is not None and demand.vehicles_per_hour is not None:
+        raise InputError("give counts or a uniform demand, not both", field="--vehicles-per-hour")
+    classes = load_vehicle_classes()
+    if counts is not None:
+        counts = Path(counts)
+        if not counts.is_file():
+            raise InputError("file not found", file=counts, field="--counts")
+        return osm_demand.build_counts_demand(net_file, net, bumps, counts, demand, folder, extract, classes,
+                                              window=window, radius_m=station_radius_m or STATION_RADIUS_M)
+    if demand.vehicles_per_hour is not None:
+        return None
+    profile = parse_hourly_profile(None, file=extract, scenario_name=extract.name)
+    return osm_demand.build_road_class_demand(net_file, net, bumps, demand, folder, extract, classes, profile,
+                                              lambda e: bool(_car_lanes(e)))
 
 
 __all__ = ["Demand", "Device", "OsmBuild", "build_scenario", "read_devices", "place_devices",

@@ -70,7 +70,8 @@ BUMP_COLUMNS = ("bump_id", "lanes", "design", "crossing_speed_kmh")
 _TOP_KEYS = {"sumo", "bumps", "run", "begin_s", "end_s", "name", "description", "sources",
              "day_types",  # [day_types.*]: parsed by sbeh_yield.inputs.daytypes
              # assessment tables, parsed by sbeh_yield.budgets.exceedance, .seasons, .profiles
-             "uncertainty", "traffic_factors", "hourly_profile"}
+             "uncertainty", "traffic_factors", "hourly_profile",
+             "demand"}  # [demand]: parsed by sbeh_yield.inputs.stations
 _SUMO_KEYS = {"config", "net", "routes", "additional", "begin_s", "end_s"}
 _BUMP_KEYS = {"file", "slow_before_m", "slow_after_m", "approach_m", "approach_speed_kmh",
               "no_lane_change_after_m", "match_radius_m"}
@@ -125,6 +126,9 @@ class Scenario:
     uncertainty: exceedance.Uncertainty | None = field(default=None, repr=False)
     traffic_factors: seasons.TrafficFactors | None = field(default=None, repr=False)
     hourly_profile: profiles.HourlyProfile | None = field(default=None, repr=False)
+    #: ``[demand]``: how the demand was made and the station counts it must match
+    #: (:class:`sbeh_yield.inputs.stations.DemandSpec`); None without the table.
+    demand: Any = field(default=None, repr=False)
     #: Options SUMO gets from the scenario's configuration (:mod:`sbeh_yield.inputs.sumocfg`).
     sumo_options: dict[str, str] = field(default_factory=dict, repr=False)
     #: Options of the configuration that the run ignores, with the reason (named in a warning).
@@ -196,6 +200,9 @@ def load_scenario(path: str | Path) -> Scenario:
         raise InputError(f"not a readable SUMO network ({type(err).__name__}: {err})",
                          file=net) from None
     bumps = read_bumps(bump_file, netobj, settings, base=base)
+    from sbeh_yield.inputs.stations import parse_demand
+
+    demand = parse_demand(raw.get("demand"), file=toml_path, base=base, net=netobj, bumps=bumps)
     designs = {d: load_design(d) for d in sorted(set(bumps["design"]))}
     vtypes = read_vtypes(list(routes) + list(adds))
     check_vtypes(vtypes)
@@ -206,7 +213,7 @@ def load_scenario(path: str | Path) -> Scenario:
                     end_s=end_s, step_length_s=step, ballistic=ballistic,
                     seeds=seeds, bumps=bumps, bump_file=bump_file,
                     settings=settings, vtypes=vtypes, name=name, description=description,
-                    sources=sources, day_types=types, designs=designs, **assessment,
+                    sources=sources, day_types=types, designs=designs, **assessment, demand=demand,
                     sumo_options=dict(cfg.options) if cfg is not None else {},
                     sumo_ignored=dict(cfg.ignored) if cfg is not None else {})
 
