@@ -99,6 +99,13 @@ _var("offset_m", "float64", "m", "axle's distance behind the front bumper")
 _var("axle_load_kg", "float64", "kg", "static load of the axle on the road (its share of the vehicle mass)")
 _var("road_speed_mps", "float64", "m/s", "counts mode: the file's road speed before the driver slows for the bump")
 
+# --- demand fit (counts at stations against the simulation) ----------------------------------------
+_var("station", "string", None, "counting station as the counts file names it (bump id, node/<id>, way/<id>, edge:<id>, geo:<lat>,<lon>)")
+_var("direction", "string", None, "direction the station counts: forward, backward (along the OSM way) or both")
+_var("counted_vehicles", "int64", "1", "vehicles the counts file gives for the station, hour and class")
+_var("simulated_vehicles", "int64", "1", "vehicles of the class the run put over the station in that hour (crossings at a bump, SUMO edgeData elsewhere)")
+_var("geh", "float64", "1", "GEH statistic of the hourly flows, sqrt(2 (simulated - counted)^2 / (simulated + counted)); < 5 is a good fit (UK DMRB)")
+
 # --- per-axle harvest (kernel outputs) -----------------------------------------------------------
 _var("energy_j", "float64", "J", "electrical energy at the generator (back-EMF x current, over the crossing)")
 _var("bus_energy_j", "float64", "J", "electrical energy into the DC bus (the converter's and the brake chopper's; the load resistor's without a rated chain)")
@@ -450,6 +457,9 @@ TABLES: dict[str, Table] = {t.name: t for t in (
            "clipped_energy_wh_per_day", *(f"clipped_{k}_wh_per_day" for k in ("speed", "voltage", "cutin", "current",
                                                                                "power")),
            "energy_j_per_vehicle", "bottomed_out_share", "over_rating_share", "axles_total", "share")),
+    Table("demand_fit", "one counted station, hour and vehicle class in one run: counted against simulated",
+          ("seed", "day_type", "station", "direction", "hour", "class_key", "counted_vehicles", "simulated_vehicles",
+           "geh")),
     Table("trace", "one integration step of one axle over one bump (sbeh-yield crossing --trace)",
           ("time_s", "cover_disp_m", "cover_vel_mps", "generator_speed_mps", "body_disp_m", "wheel_disp_m",
            "surface_height_m", "power_w", "cover_force_n", "contact", "cover_mode", "clutch_engaged",
@@ -459,7 +469,7 @@ TABLES: dict[str, Table] = {t.name: t for t in (
 #: The reports of ``sbeh-yield run`` in the order they are written.
 ASSESSMENT_REPORTS = ("window", "exceedance", "uncertainty", "sensitivity", "month_hour", "lifetime", "losses")
 RUN_REPORTS = ("crossings", "axles", "hourly", "daily", "classes", "summary", "sizing", "soc", "annual",
-               *ASSESSMENT_REPORTS)
+               *ASSESSMENT_REPORTS, "demand_fit")
 #: The reports of ``sbeh-yield counts``.
 COUNTS_REPORTS = ("crossings", "axles", "hourly", "daily", "classes", "summary", "sizing", "soc", *ASSESSMENT_REPORTS)
 

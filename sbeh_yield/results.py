@@ -80,6 +80,9 @@ class RunResult(Result):
     design_choices: dict = field(default_factory=dict)
     #: SUMO's warnings and errors by kind over the batch (written as ``sumo.log``).
     sumo_log: str = ""
+    #: Counted against simulated per station, hour and class (:mod:`sbeh_yield.budgets.demand_fit`);
+    #: no columns without counts in the scenario's ``[demand]``.
+    demand_fit: pd.DataFrame = field(default_factory=pd.DataFrame)
 
 
 @dataclass(kw_only=True)

@@ -281,6 +281,7 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
             stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
             assessed, notes = _assess(sensitivity, tables, scenario, sets, chosen, begin, end, drive)
     tables.update(assessed)
+    tables["demand_fit"] = _demand_fit(scenario, tables["crossings"], units, stats_of, begin, end)
     first = sets[choices[0]]
     provenance = {
         "scenario": scenario.name, "scenario_dir": str(scenario.dir), "seeds": list(seed_list),
@@ -290,12 +291,36 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
         "config_hash": text_digest("".join(u.key for u in units)),
         "unit_keys": [u.key for u in units], "assessment_notes": notes,
         "traffic": accounting.summarize(units, stats_of),
+        **_demand_provenance(scenario),
     }
     return RunResult(scenario=scenario, seeds=seed_list, drive=drive, designs=first, provenance=provenance,
                      day_types=all_types, day_types_run=tuple(d.name for d in chosen), units=units,
                      ran=[u.key for u in todo], reused=reused, design_choices=sets,
                      sumo_log=accounting.sumo_log_text(units, stats_of),
                      **{k: tables[k] for k in RunResult.REPORTS})
+
+
+def _demand_fit(scenario, crossings: pd.DataFrame, units, stats_of: dict, begin: float, end: float) -> pd.DataFrame:
+    """The counts of the scenario's ``[demand]`` against the run (:mod:`sbeh_yield.budgets.demand_fit`)."""
+    from sbeh_yield.budgets.demand_fit import demand_fit
+
+    runs = {}
+    for u in units:
+        runs.setdefault((u.seed, u.day_type), stats_of.get(u.key, {}))
+    return demand_fit(getattr(scenario, "demand", None), crossings, runs, begin, end)
+
+
+def _demand_provenance(scenario) -> dict:
+    """How the scenario's demand was made, for the reports (``demand_mode``, ``demand_notes``)."""
+    spec = getattr(scenario, "demand", None)
+    if spec is None:
+        return {}
+    out = {"demand_mode": spec.mode, "demand_notes": list(spec.notes)}
+    if spec.counts is not None:
+        out["demand_counts_file"] = str(spec.counts.path)
+        if spec.counts.date:
+            out["demand_counts_date"] = spec.counts.date
+    return out
 
 
 def _session(runner, n_units: int):

@@ -138,6 +138,9 @@ def run(args) -> int:
         from sbeh_yield.batch.accounting import summary_line
 
         print(summary_line(result.provenance["traffic"]), file=sys.stderr)
+    from sbeh_yield.budgets.demand_fit import fit_line
+
+    fit = fit_line(result.demand_fit)
     paths = write_reports(result, args.out, plots=not args.no_plots, quiet=args.quiet,
                           logs={"sumo.log": result.sumo_log})
     if args.json:
@@ -145,5 +148,7 @@ def run(args) -> int:
         return 0
     print_bump_table(bump_table(result))
     print_year_table(result)
+    if fit is not None:
+        print(fit)
     print(f"reports in {Path(args.out)}: {', '.join(p.name for p in paths)}")
     return 0

@@ -122,7 +122,8 @@ def input_files(scenario, day_type: DayType) -> list[Path]:
     files = [scenario.bump_file, scenario.net_file, *routes, *scenario.additional_files]
     if scenario.sumo_config is not None:
         files.append(scenario.sumo_config)
-    return files
+    demand = getattr(scenario, "demand", None)
+    return files + (demand.files() if demand is not None else [])
 
 
 def scenario_for(scenario, day_type: DayType, workdir: Path | None = None):

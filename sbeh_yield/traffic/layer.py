@@ -170,12 +170,14 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
         out_file = work / "instant.xml"
         det_file = write_detectors(prepared.detectors, work / "detectors.add.xml", out_file,
                                    e1_file)
-        args = sumo_args(scenario, prepared, seed, begin, end, (det_file,))
+        stations = station_meandata(scenario, work, classes, prepared.pieces)
+        args = sumo_args(scenario, prepared, seed, begin, end, (det_file,) + stations)
         reader = InstantReader(out_file, prepared.detectors, spill=work / "crossings.pkl")
         run = driver.run_sumo(args, begin, end, reader=reader, work=work,
                               sources=driver.Sources.of(scenario), detectors=prepared.detectors,
                               poll_bytes=POLL_BYTES, chunk_s=CHUNK_S, progress=progress,
                               fork=fork_sumo, while_waiting=while_waiting)
+        station_counts = read_station_meandata(work, prepared.pieces) if stations else []
     finally:
         shutil.rmtree(work, ignore_errors=True)
     tables = build_tables(run.records, scenario, classes, seed, run.type_info)
@@ -187,11 +189,61 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
              "depart_speed_capped": prepared.stats.get("depart_speed_capped", 0),
              "config_options_dropped": prepared.stats.get("config_options_dropped", []),
              "prepared_digest": prepared.digest, **run.stats}
+    if station_counts:
+        stats["station_counts"] = station_counts
     return TrafficResult(crossings=crossings, axles=axles, seed=int(seed), begin_s=begin,
                          end_s=end, vehicles_inserted=run.stats["vehicles_inserted"],
                          teleports=run.stats["teleports"],
                          wall_s=_time.perf_counter() - t0, prepared_key=prepared.key,
                          stats=stats, sumo_log=run.log)
+
+
+def station_meandata(scenario, work: Path, classes, pieces: dict | None = None) -> tuple[Path, ...]:
+    """An additional file of SUMO edgeData (hourly, one per vehicle class) on the counting
+    stations of the scenario's ``[demand]`` that are not at a bump (the fit compares them with
+    the counts, :mod:`sbeh_yield.budgets.demand_fit`); none without such stations. An edge the
+    bumps split is counted on its first piece (``pieces``), under its own id."""
+    from sbeh_yield.inputs.vehicles import classify
+
+    spec = getattr(scenario, "demand", None)
+    if spec is None or spec.stations is None:
+        return ()
+    edges = sorted(set(spec.stations.loc[spec.stations["bump_id"] == "", "edge"]))
+    if not edges:
+        return ()
+    by_class: dict[str, list[str]] = {}
+    for r in scenario.vtypes.itertuples():
+        try:
+            key = classify(r.vclass or "passenger", r.length_m, r.params, classes=classes)
+        except Exception:  # a vType no class maps (bicycles...): the traffic layer drops them too
+            continue
+        by_class.setdefault(key, []).append(r.vtype_id)
+    root = ET.Element("additional")
+    for key, ids in sorted(by_class.items()):
+        ET.SubElement(root, "edgeData", id=f"sbeh_station_{key}", period="3600", excludeEmpty="true",
+                      file=str(work / f"stations.{key}.xml"),
+                      edges=" ".join((pieces or {}).get(e, [e])[0] for e in edges), vTypes=" ".join(sorted(ids)))
+    path = work / "stations.add.xml"
+    ET.ElementTree(root).write(path)
+    return (path,)
+
+
+def read_station_meandata(work: Path, pieces: dict | None = None) -> list[dict]:
+    """``{"edge", "begin_s", "class_key", "entered"}`` of the station edgeData files of a run
+    (a split edge's first piece under the edge's own id)."""
+    first = {v[0]: k for k, v in (pieces or {}).items() if v}
+    out = []
+    for f in sorted(work.glob("stations.*.xml")):
+        if f.name == "stations.add.xml":
+            continue
+        key = f.name[len("stations."):-len(".xml")]
+        for _, el in ET.iterparse(f, events=("start",)):
+            if el.tag == "interval":
+                begin = float(el.get("begin"))
+            elif el.tag == "edge":
+                out.append({"edge": first.get(el.get("id"), el.get("id")), "begin_s": begin, "class_key": key,
+                            "entered": int(float(el.get("entered", 0)))})
+    return out
 
 
 def drop_after_end(crossings: pd.DataFrame, axles: pd.DataFrame, end_s: float
