@@ -66,6 +66,7 @@ from sbeh_yield.output.parquet import atomic_path
 SECTIONS = [
     ("question", "The question"),
     ("answer", "The answer per bump"),
+    ("demand", "The traffic: how it was made and how well it fits the counts"),
     ("map", "Where the bumps are"),
     ("daily-profile", "Daily profile"),
     ("monthly-profile", "Monthly profile"),
@@ -298,6 +299,48 @@ class _Report:
             return {}
         return df.groupby("bump_id")[column].min().to_dict()
 
+    def demand(self) -> dict:
+        """How the demand was made (provenance ``demand_mode``/``demand_notes``) and the fit to the counts."""
+        from sbeh_yield.budgets.demand_fit import GEH_OK, GEH_SHARE_OK, fit_summary
+
+        mode = self.p.get("demand_mode")
+        notes = [str(n) for n in (self.p.get("demand_notes") or [])]
+        fit = self.t.get("demand_fit")
+        s = fit_summary(fit) if isinstance(fit, pd.DataFrame) else None
+        if mode is None and s is None:
+            return {"lead": ["The scenario's own SUMO demand (no [demand] table): nothing says how it compares with "
+                             "counts at these streets."]}
+        words = {"counts": "sampled from candidate routes with SUMO's routeSampler.py to match the hourly counts "
+                           f"by class at the stations of {self.p.get('demand_counts_file', 'the counts file')}",
+                 "road_class": "a DEFAULT BY OSM ROAD CLASS, not counted: each street's AADT range middle "
+                               "(data/road_class_demand.toml) split by the hourly profile, sampled with SUMO's "
+                               "routeSampler.py; its spread enters the uncertainty budget as demand uncertainty",
+                 "random": "uniform random trips over the whole network (randomTrips.py), not counted"}
+        lead = [f"Traffic: {words.get(mode, 'the scenario own demand')}."]
+        warnings_, tables = [], []
+        if mode in ("road_class", "random"):
+            warnings_.append("The demand is not a count at these streets: the energy scales with the vehicles over a "
+                             "bump, so count the candidate streets (sbeh-yield osm --counts) before deciding.")
+        if s is not None:
+            lead.append(f"Fit: GEH < {GEH_OK:g} for {s['share_ok']:.0%} of the {s['n']} counted station-hours by class "
+                        f"(the UK DMRB calibration criterion asks at least {GEH_SHARE_OK:.0%}: "
+                        f"{'met' if s['meets'] else 'NOT met'}); counted {s['counted']:,}, simulated "
+                        f"{s['simulated']:,} vehicles at {s['stations']} station(s).")
+            if not s["meets"]:
+                warnings_.append("The simulated traffic does not reproduce the counts to the DMRB criterion: the "
+                                 "energies are for other traffic than the one counted.")
+            worst = fit.groupby("station").agg(counted=("counted_vehicles", "sum"),
+                                               simulated=("simulated_vehicles", "sum"), geh=("geh", "mean"),
+                                               geh_max=("geh", "max"), ok=("geh", lambda g: float((g < GEH_OK).mean())))
+            worst = worst.sort_values("geh", ascending=False, kind="stable")
+            tables.append(table("Stations, worst fit first", ["station", "counted", "simulated", "mean GEH",
+                                                              "largest GEH", f"share GEH < {GEH_OK:g}"],
+                                [[cell(st), ncell(r.counted), ncell(r.simulated), ncell(r.geh, 2), ncell(r.geh_max, 2),
+                                  cell(f"{r.ok:.0%}")] for st, r in worst.iterrows()],
+                                "Counted and simulated are summed over the hours, classes and seeds; "
+                                "demand_fit.parquet has each hour and class."))
+        return {"lead": lead, "bullets": notes, "warnings": warnings_, "tables": tables}
+
     def map(self) -> dict:
         if not _has(self.t, "bump_locations"):
             return {"missing": _why_missing(self.t, "bump_locations")}
@@ -478,8 +521,8 @@ class _Report:
 
     def assumptions(self) -> dict:
         bullets = [
-            "Traffic: SUMO's random demand and driver behaviour; the spread between P50 and P90 shows only this "
-            "randomness (seeds), not the uncertainties below.",
+            "Traffic: SUMO's demand (how it was made: section 3) and driver behaviour; the spread between P50 and P90 "
+            "over seeds alone shows only their randomness, not the uncertainties below.",
             "Crossing speeds come from SUMO drivers slowing for the bump; real drivers' speeds over harvesting "
             "bumps are not measured here.",
             "Vehicles: quarter-car parameters and axle loads per class from published sets (data/vehicles); a "
@@ -562,7 +605,7 @@ def build_sections(tables: Mapping[str, pd.DataFrame | None], provenance: Mappin
     """The report's sections as plain data (anchor, title, lead, tables, images, missing, ...)."""
     rep = _Report(tables, provenance or {}, currency, notes)
     builders: dict[str, Callable[[], dict]] = {
-        "question": rep.question, "answer": rep.answer, "map": rep.map, "daily-profile": rep.daily_profile,
+        "question": rep.question, "answer": rep.answer, "demand": rep.demand, "map": rep.map, "daily-profile": rep.daily_profile,
         "monthly-profile": rep.monthly_profile, "classes": rep.classes, "losses": rep.losses, "limits": rep.limits,
         "sizing": rep.sizing, "cost": rep.cost, "assumptions": rep.assumptions, "provenance": rep.provenance}
     out = []

@@ -27,6 +27,7 @@ REPORT_FILES = {
     "losses": {"used_wh": "Wh"},
     "exceedance": {"energy_delivered_wh_per_day_p90": "Wh/d"},
     "window": {"energy_delivered_wh_per_day_estimate": "Wh/d"},
+    "demand_fit": {"geh": "1"},
 }
 
 
