@@ -267,10 +267,9 @@ def _near(net, lon: float, lat: float, direction: str, radius_m: float, station,
     x, y = net.convertLonLat2XY(lon, lat)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)
-        near = net.getNeighboringEdges(x, y, radius_m, includeJunctions=False)
-    near = sorted(((e, d) for e, d in near if _car_edge(e)), key=lambda t: (t[1], t[0].getID()))
-    if not near:
         anything = net.getNeighboringEdges(x, y, radius_m, includeJunctions=False)
+    near = sorted(((e, d) for e, d in anything if _car_edge(e)), key=lambda t: (t[1], t[0].getID()))
+    if not near:
         what = "only roads closed to cars (a footway, a cycleway...)" if anything else "no road"
         raise InputError(f"{what} within {radius_m:g} m of lon {lon:.7f}, lat {lat:.7f}", file=path, field=where)
     best, dist = near[0]
