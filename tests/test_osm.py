@@ -132,7 +132,8 @@ def test_small_extract_to_scenario(small_build):
     for row in bumps.itertuples():
         assert float(row.crossing_speed_kmh) == speeds[kinds[row.osm_id]]
     sc = load_scenario(out)
-    assert sc.seeds == (3,) and (sc.begin_s, sc.end_s) == (0.0, 360.0)
+    # the window starts at the morning peak (Demand.begin_hour 7), 0.1 h long
+    assert sc.seeds == (3,) and (sc.begin_s, sc.end_s) == (7 * 3600.0, 7 * 3600.0 + 360.0)
     b = sc.bumps.set_index("bump_id")
     assert set(b["osm_id"]) == set(kinds)
     # each bump lies where its lon/lat is: within the lane offset of a two-way street

@@ -29,12 +29,10 @@ open to cars, a SUMO tool that fails.
 
 from __future__ import annotations
 
-import gzip
 import json
 import math
 import os
 import shutil
-import subprocess
 import sys
 import tempfile
 import time
@@ -46,6 +44,7 @@ from typing import TYPE_CHECKING
 
 
 from sbeh_yield.errors import InputError
+from sbeh_yield.inputs.sumotools import open_maybe_gz as _open, run_tool as _run, run_tools as _run_all
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
 from sbeh_yield.paths import data_dir
 
@@ -189,12 +188,6 @@ def load_crossing_speeds(path: str | Path | None = None) -> dict[str, float]:
 
 # --- reading the extract -----------------------------------------------------------------------
 
-def _open(path: Path):
-    with open(path, "rb") as fh:
-        gz = fh.read(2) == b"\x1f\x8b"
-    return gzip.open(path, "rb") if gz else open(path, "rb")
-
-
 def read_devices(extract: str | Path) -> list[Device]:
     """Every element of the extract tagged ``traffic_calming`` (nodes, and ways at their
     middle), in file order, with the ways each lies on."""
@@ -276,38 +269,6 @@ def _middle(pts: list[tuple[float, float]]) -> tuple[float, float]:
 
 
 # --- SUMO tools --------------------------------------------------------------------------------
-
-def _tool_env() -> dict[str, str]:
-    from sbeh_yield import sumo as installed
-
-    home = installed.sumo_home()
-    env = dict(os.environ, SUMO_HOME=str(home))
-    proj = home / "data" / "proj"
-    if (proj / "proj.db").is_file():  # the wheel's PROJ database (netconvert's projection)
-        env.setdefault("PROJ_DATA", str(proj))
-        env.setdefault("PROJ_LIB", str(proj))
-    return env
-
-
-def _run(cmd: list[str], what: str, extract: Path, cwd: Path) -> subprocess.CompletedProcess:
-    res = subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, env=_tool_env())
-    if res.returncode != 0:
-        lines = [ln.strip() for ln in (res.stderr or res.stdout).splitlines()
-                 if ln.strip() and "Warning" not in ln and "Quitting" not in ln]
-        msg = " ".join(lines)[-300:] or f"exit status {res.returncode}"
-        raise InputError(f"{what} failed: {msg}", file=extract)
-    return res
-
-
-def _run_all(cmds: dict[str, list[str]], extract: Path, cwd: Path) -> None:
-    """Run independent tool calls at once (one per core is enough: they are single-threaded)."""
-    from concurrent.futures import ThreadPoolExecutor
-
-    with ThreadPoolExecutor(max_workers=max(1, min(len(cmds), os.cpu_count() or 1))) as pool:
-        futures = [pool.submit(_run, cmd, what, extract, cwd) for what, cmd in cmds.items()]
-        for f in futures:
-            f.result()  # the first failure's InputError
-
 
 def build_network(extract: Path, folder: Path) -> Path:
     """``folder/net.xml`` from the extract (netconvert, SUMO's OSM typemaps)."""

@@ -100,7 +100,7 @@ def sample_routes(net: Path, targets: pd.DataFrame, folder: Path, *, seed: int, 
     trips over the network (every street has a target).
     """
     from sbeh_yield import sumo as installed
-    from sbeh_yield.inputs.osm import _run_all
+    from sbeh_yield.inputs.sumotools import run_tools as _run_all
 
     tools = installed.sumo_home() / "tools"
     keys = [k for k in sorted(targets["class_key"].unique()) if targets.loc[targets["class_key"] == k, "count"].sum() > 0]

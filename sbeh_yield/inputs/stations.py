@@ -282,7 +282,7 @@ def node_positions(extract: str | Path, wanted: set[str]) -> dict[str, tuple[flo
     """``node id -> (lon, lat)`` of the ``wanted`` nodes of an OSM extract."""
     import xml.etree.ElementTree as ET
 
-    from sbeh_yield.inputs.osm import _open
+    from sbeh_yield.inputs.sumotools import open_maybe_gz as _open
 
     out = {}
     if not wanted:
