@@ -75,6 +75,21 @@ def test_timestamps_give_hours_on_one_date(tmp_path):
     assert c.hours == [7, 8] and c.date == "2024-05-14"
 
 
+def test_whole_day_counts_give_the_profile_and_the_window_is_the_hours_counted(tmp_path):
+    from sbeh_yield.inputs.osm_demand import counts_window, profile_from_counts
+
+    day = st.read_station_counts(_counts(tmp_path / "d.csv", [f"way/10,both,{h},passenger_car,{10 + h}"
+                                                             for h in range(24)]))
+    shares = profile_from_counts(day)
+    assert len(shares) == 24 and math.isclose(sum(shares), 100.0, abs_tol=1e-4) and shares[23] > shares[0]
+    assert counts_window(day, None, "d.csv") == (0, 24) and counts_window(day, (7, 9), "d.csv") == (7, 9)
+    peak = st.read_station_counts(_counts(tmp_path / "p.csv", ["way/10,both,7,passenger_car,5",
+                                                               "way/10,both,8,passenger_car,5"]))
+    assert profile_from_counts(peak) is None and counts_window(peak, None, "p.csv") == (7, 9)
+    with pytest.raises(InputError, match="--window: no count in the hours 10-12"):
+        counts_window(peak, (10, 12), "p.csv")
+
+
 # --- stations to edges ------------------------------------------------------------------------------
 
 def test_stations_map_to_edges_and_directions(tmp_path, net):
@@ -184,6 +199,13 @@ def test_a_station_the_routes_cannot_reach_gets_a_note(tmp_path):
     sc = load_scenario(tmp_path / "s")
     assert sc.demand.mode == "counts" and sc.begin_s == 7 * 3600.0 and sc.end_s == 8 * 3600.0
     assert any("way/40" in n for n in sc.demand.notes)
+    # an existing scenario's [demand] without a stations file: resolved against its network
+    (tmp_path / "s" / "scenario.toml").write_text(toml.replace('stations = "stations.csv"\n', ""))
+    again = load_scenario(tmp_path / "s")
+    def rows(spec):
+        return sorted(map(tuple, spec.stations[["station", "direction", "edge", "bump_id"]].astype(str).to_numpy()))
+
+    assert rows(again.demand) == rows(sc.demand)
 
 
 def test_without_counts_the_demand_follows_road_classes(tmp_path):
