@@ -27,15 +27,22 @@ import os
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
+
+if TYPE_CHECKING:  # pragma: no cover
+    import pandas as pd  # the result checks take DataFrames; the input bounds load no pandas (the CLI's parser)
 
 from sbeh_yield.errors import InputError
 
 GRAVITY_MPS2 = 9.80665
 #: Environment variable naming warning bounds to keep quiet (comma-separated keys, or ``all``).
 QUIET_ENV = "SBEH_YIELD_QUIET_BOUNDS"
+
+MIN_SPEED_MPS = 0.3
+"""Speeds below this (a crawl, ~1 km/h, or a stop on the bump) are simulated at this speed [m/s]
+(the kernel's floor: the harvest and the counts both apply it)."""
 
 
 class PlausibilityWarning(UserWarning):
@@ -49,7 +56,11 @@ class ResultDefect(RuntimeError):
     """
 
     def __init__(self, message: str, rows: pd.DataFrame | None = None):
-        self.rows = rows if rows is not None else pd.DataFrame()
+        if rows is None:
+            import pandas as pd
+
+            rows = pd.DataFrame()
+        self.rows = rows
         super().__init__(message)
 
 
@@ -65,9 +76,10 @@ class Bound:
     source: str
     warn_low: float | None = None
     warn_high: float | None = None
+    low_open: bool = False  # the low end itself is outside (an efficiency of 0, a life of 0 years)
 
     def describe(self) -> str:
-        return f"[{self.low:g}, {self.high:g}] {self.shown_unit}".rstrip()
+        return f"{'(' if self.low_open else '['}{self.low:g}, {self.high:g}] {self.shown_unit}".rstrip()
 
     @property
     def shown_unit(self) -> str:
@@ -123,7 +135,7 @@ BOUNDS: dict[str, Bound] = {b.key: b for b in (
     _B("vehicle.axle_load_kg", 10.0, 20000.0, "kg", "US single-axle limit 20,000 lb = 9.1 t (23 CFR 658.17); EU drive axle 11.5 t (96/53/EC); overloaded axles are weighed at up to ~15 t", warn_high=13000.0),
     # --- scenarios -------------------------------------------------------------------------
     _B("scenario.period_s", 1.0, 366 * 86400.0, "s", "at most a (leap) year: day types and the yearly budget cover <= 366 days (inputs/daytypes.py); longer studies are day types x days_per_year", warn_high=7 * 86400.0),
-    _B("bump.crossing_speed_kmh", 1.0, 80.0, "km/h", f"{_PAPER}: tests at 2, 5 and 10 km/h; ITE speed humps are designed for 15-20 mph (24-32 km/h); below ~1 km/h the kernel floors the speed (harvest/axles.py MIN_SPEED_MPS = 0.3 m/s); never above the lane's limit", warn_high=40.0),
+    _B("bump.crossing_speed_kmh", 1.0, 80.0, "km/h", f"{_PAPER}: tests at 2, 5 and 10 km/h; ITE speed humps are designed for 15-20 mph (24-32 km/h); below ~1 km/h the kernel floors the speed (bounds.MIN_SPEED_MPS = 0.3 m/s); never above the lane's limit", warn_high=40.0),
     # --- counts of work: checked before anything is allocated ----------------------------------
     _B("run.seeds", 1.0, 1000.0, "1", "each seed is a SUMO run per day type and design, all combined in memory: a campus weekday is 3,372 crossings, 6,892 axles and 25,200 state-of-charge rows, ~7 MB, and ~2.5 s of CPU (measured 2026-12-23), so 1,000 seeds are ~7 GB and ~40 min per day type and design; the spread across seeds needs tens"),
     _B("run.workers", 1.0, 512.0, "1", "a worker is a Python process with pandas, numba and libsumo loaded, ~340 MB resident (measured 2026-12-23): 512 are ~170 GB; the largest two-socket hosts have 384 cores (2 x AMD EPYC 9965)"),
@@ -133,6 +145,34 @@ BOUNDS: dict[str, Bound] = {b.key: b for b in (
     _B("counts.speed_kmh", 0.5, 200.0, "km/h", "spot speeds: walking pace to above any posted limit (130 km/h EU motorways); 200 km/h is a recording error", warn_high=140.0),
     _B("counts.speed_sd_kmh", 0.0, 60.0, "km/h", "spot-speed standard deviations are 5-15 km/h (ITE Manual of Transportation Engineering Studies)", warn_high=30.0),
     # --- results -----------------------------------------------------------------------------
+    # --- the costs file (data/costs.toml) and the devices file (data/devices.toml): domain limits;
+    # each value's own plausible range is stated beside it in the file ([ranges], [sources]) -------
+    _B("costs.harvester.installed_cost", 0.0, math.inf, "currency", "a cost is not negative"),
+    _B("costs.harvester.maintenance_per_year", 0.0, math.inf, "currency/a", "a cost is not negative"),
+    _B("costs.harvester.life_years", 0.0, 100.0, "a", "a service life of (0, 100] years", low_open=True),
+    _B("costs.electronics.installed_cost", 0.0, math.inf, "currency", "a cost is not negative"),
+    _B("costs.electronics.maintenance_per_year", 0.0, math.inf, "currency/a", "a cost is not negative"),
+    _B("costs.electronics.life_years", 0.0, 100.0, "a", "a service life of (0, 100] years", low_open=True),
+    _B("costs.battery.cost_per_wh", 0.0, math.inf, "currency/Wh", "a cost is not negative"),
+    _B("costs.battery.life_years", 0.0, 100.0, "a", "a service life of (0, 100] years", low_open=True),
+    _B("costs.finance.discount_rate", -1.0, 1.0, "1", "a discount rate must be > -100 % and <= 100 %", low_open=True),
+    _B("costs.grid.tariff_per_kwh", 0.0, math.inf, "currency/kWh", "a tariff is not negative"),
+    _B("costs.grid.connection_cost", 0.0, math.inf, "currency", "a cost is not negative"),
+    _B("costs.pv.module_cost_per_wp", 0.0, math.inf, "currency/Wp", "a cost is not negative"),
+    _B("costs.pv.fixed_cost", 0.0, math.inf, "currency", "a cost is not negative"),
+    _B("costs.pv.maintenance_per_year", 0.0, math.inf, "currency/a", "a cost is not negative"),
+    _B("costs.pv.life_years", 0.0, 100.0, "a", "a service life of (0, 100] years", low_open=True),
+    _B("costs.pv.performance_ratio", 0.0, 1.0, "1", "a performance ratio is in (0, 1] (IEC 61724)", low_open=True),
+    _B("costs.pv.clear_sky_fraction", 0.0, 1.0, "1", "a share of clear-sky irradiation is in (0, 1]", low_open=True),
+    _B("costs.pv.autonomy_days", 0.0, 365.0, "d", "days of battery autonomy in (0, 365]", low_open=True),
+    _B("devices.battery.capacity_wh", 0.0, math.inf, "Wh", "a capacity is not negative"),
+    _B("devices.battery.charge_efficiency", 0.0, 1.0, "1", "an efficiency is in (0, 1]", low_open=True),
+    _B("devices.battery.discharge_efficiency", 0.0, 1.0, "1", "an efficiency is in (0, 1]", low_open=True),
+    _B("devices.battery.depth_of_discharge", 0.0, 1.0, "1", "a usable share of the capacity is in (0, 1]", low_open=True),
+    _B("devices.battery.self_discharge_per_month", 0.0, 0.999999, "1/month", "a battery keeps some charge over a month"),
+    _B("devices.active_power_w", 0.0, math.inf, "W", "a device that runs draws power", low_open=True),
+    _B("devices.standby_power_w", 0.0, math.inf, "W", "a power draw is not negative"),
+    _B("devices.duty_cycle", 0.0, 1.0, "1", "a share of the active hours is in [0, 1]"),
     _B("result.body_peak_accel_mps2", 0.0, 10 * GRAVITY_MPS2, "m/s^2", "chassis durability load cases use a 3 g vertical bump; 10 g vertical breaks suspensions and injures occupants (crash pulses are 20-40 g)"),
 )}
 
@@ -153,7 +193,12 @@ def check(key: str, value: float, *, file: str | Path | None = None, field: str 
     b = BOUNDS[key]
     v = float(value)
     field = field or key
-    if not (math.isfinite(v) and b.low <= v <= b.high):
+    if b.low_open or b.high == math.inf:  # a limit of the quantity's domain, not of plausibility
+        if not (math.isfinite(v) and (b.low < v if b.low_open else b.low <= v) and v <= b.high):
+            high = f" and <= {b.high:g}" if b.high < math.inf else ""
+            raise InputError(f"must be {'>' if b.low_open else '>='} {b.low:g}{high}, got {v:g} ({b.source})",
+                             file=file, field=field)
+    elif not (math.isfinite(v) and b.low <= v <= b.high):
         raise InputError(f"{v:g}{' ' + b.shown_unit if b.shown_unit else ''} is outside the plausible range {b.describe()} ({b.source})",
                          file=file, field=field)
     lo = b.low if b.warn_low is None else b.warn_low
@@ -318,6 +363,8 @@ def _vehicle_energy_violations(axles: pd.DataFrame, stroke: np.ndarray) -> np.nd
     keys = [c for c in ("seed", "day_type", "design", "bump_id", "lane_index", "vehicle_id") if c in axles]
     load = axles["axle_load_kg"].to_numpy(dtype=float)
     v = axles["speed_mps"].to_numpy(dtype=float)
+    import pandas as pd
+
     groups = np.zeros(len(axles), dtype=np.int64)  # one integer per vehicle crossing (factorized keys)
     for c in keys:
         k, uniques = pd.factorize(axles[c], sort=False)
@@ -380,7 +427,7 @@ def check_budget_results(budget: pd.DataFrame) -> pd.DataFrame:
 
 
 def table_markdown() -> str:
-    """The bounds as a Markdown table (for the README)."""
+    """The bounds as a Markdown table (docs/bounds.md)."""
     lines = ["| input | error outside | warning outside | source |", "|---|---|---|---|"]
     for b in BOUNDS.values():
         lo = b.low if b.warn_low is None else b.warn_low

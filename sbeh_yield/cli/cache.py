@@ -18,7 +18,7 @@ def register(sub) -> None:
 
 
 def run(args) -> int:
-    from sbeh_yield.traffic import cache
+    from sbeh_yield import cache
 
     if args.clear:
         where = cache.root()
