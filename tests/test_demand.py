@@ -142,7 +142,7 @@ def test_counts_over_both_directions_split_evenly():
 
 
 def test_road_class_targets_follow_the_table(net):
-    from sbeh_yield.budgets.profiles import load_hourly_profiles
+    from sbeh_yield.inputs.hourly_profile import load_hourly_profiles
 
     net, _ = net
     table = rd.load_road_classes()

@@ -33,6 +33,7 @@ from sbeh_yield.batch.units import Unit, plan_units, unit_inputs, unit_key
 from sbeh_yield.budgets import assessment as am
 from sbeh_yield.budgets import energy as budget
 from sbeh_yield.budgets.annual import annual_budget
+from sbeh_yield.budgets.demand_fit import demand_fit
 from sbeh_yield.chain import ModelChain, bump_designs, check_drive
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import code_digest, text_digest
@@ -302,8 +303,6 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
 
 def _demand_fit(scenario, crossings: pd.DataFrame, units, stats_of: dict, begin: float, end: float) -> pd.DataFrame:
     """The counts of the scenario's ``[demand]`` against the run (:mod:`sbeh_yield.budgets.demand_fit`)."""
-    from sbeh_yield.budgets.demand_fit import demand_fit
-
     runs = {}
     for u in units:
         runs.setdefault((u.seed, u.day_type), stats_of.get(u.key, {}))

@@ -565,7 +565,7 @@ def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand
 def _sampled_demand(net_file: Path, net, bumps, demand: Demand, folder: Path, extract: Path, counts, window,
                     station_radius_m):
     """Routes from counts (``counts`` given) or by road class (no ``vehicles_per_hour``); None: random trips."""
-    from sbeh_yield.budgets.profiles import parse_hourly_profile
+    from sbeh_yield.inputs.hourly_profile import parse_hourly_profile
     from sbeh_yield.inputs import osm_demand
     from sbeh_yield.inputs.stations import STATION_RADIUS_M
     from sbeh_yield.inputs.vehicles import load_vehicle_classes

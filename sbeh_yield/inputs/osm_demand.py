@@ -11,6 +11,8 @@ timestamp sets only its hour (and must lie on one date).
 from __future__ import annotations
 
 import dataclasses
+import json
+import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -20,6 +22,7 @@ from sbeh_yield.errors import InputError
 from sbeh_yield.inputs import road_demand as rd
 from sbeh_yield.inputs import sampled_demand as sd
 from sbeh_yield.inputs import stations as st
+from sbeh_yield.inputs.csvtable import write_csv_table
 
 
 @dataclass
@@ -59,10 +62,6 @@ def build_counts_demand(net_file: Path, net, bumps: pd.DataFrame, counts_file: P
                         extract: Path, classes, *, window=None, radius_m: float = st.STATION_RADIUS_M) -> DemandBuild:
     """Routes matching the counts of ``counts_file`` at its stations; ``stations.csv`` and
     ``counts.csv`` (a copy) written into ``folder``."""
-    import shutil
-
-    from sbeh_yield.inputs.csvtable import write_csv_table
-
     counts = st.read_station_counts(counts_file, classes)
     wanted = {s[5:] for s in counts.counts["station"] if s.startswith("node/")}
     stations = st.resolve_stations(counts, net, bumps, node_lonlat=st.node_positions(extract, wanted),
@@ -117,8 +116,6 @@ def _station_of(stations: pd.DataFrame, edge: str) -> str:
 
 
 def _toml_list(items: list[str]) -> str:
-    import json
-
     return "[" + ", ".join(json.dumps(i, ensure_ascii=False) for i in items) + "]"
 
 

@@ -25,7 +25,9 @@ from pathlib import Path
 
 import pandas as pd
 
+from sbeh_yield import sumo as installed
 from sbeh_yield.errors import InputError
+from sbeh_yield.inputs.sumotools import run_tools as _run_all
 
 #: Candidate routes per counted edge of a class (counts mode), and at least this many in all.
 CANDIDATES_PER_EDGE = 30
@@ -81,8 +83,6 @@ def _edgedata(targets: pd.DataFrame, path: Path) -> Path:
 def _via_router(trips: Path, edges: list[str], net: Path, vtypes: Path, out: Path, seed: int) -> list[str]:
     """Give the random trips of ``trips`` a ``via`` through the counted ``edges`` in turn (rewrites
     the file) and return the duarouter call that routes them into ``out`` (unroutable trips dropped)."""
-    from sbeh_yield import sumo as installed
-
     root = ET.parse(trips).getroot()
     for i, trip in enumerate(root.iter("trip")):
         trip.set("via", edges[i % len(edges)])
@@ -99,9 +99,6 @@ def sample_routes(net: Path, targets: pd.DataFrame, folder: Path, *, seed: int, 
     ``via``: each candidate passes a target edge (a few counted stations); else plain random
     trips over the network (every street has a target).
     """
-    from sbeh_yield import sumo as installed
-    from sbeh_yield.inputs.sumotools import run_tools as _run_all
-
     tools = installed.sumo_home() / "tools"
     keys = [k for k in sorted(targets["class_key"].unique()) if targets.loc[targets["class_key"] == k, "count"].sum() > 0]
     if not keys:

@@ -52,6 +52,7 @@ from sbeh_yield.inputs.design import Design, load_design
 from sbeh_yield.inputs.validate import check_seed, check_seed_count
 from sbeh_yield.inputs.csvtable import LINE, read_csv_table
 from sbeh_yield.inputs.sumocfg import SumoConfig, read_sumocfg
+from sbeh_yield.inputs.stations import parse_demand
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number, resolve_path, table
 from sbeh_yield.inputs.vehicles import check_vtypes
 from sbeh_yield.inputs.design import available_designs
@@ -204,8 +205,6 @@ def load_scenario(path: str | Path) -> Scenario:
         raise InputError(f"not a readable SUMO network ({type(err).__name__}: {err})",
                          file=net) from None
     bumps = read_bumps(bump_file, netobj, settings, base=base)
-    from sbeh_yield.inputs.stations import parse_demand
-
     demand = parse_demand(raw.get("demand"), file=toml_path, base=base, net=netobj, bumps=bumps)
     designs = {d: load_design(d) for d in sorted(set(bumps["design"]))}
     vtypes = read_vtypes(list(routes) + list(adds))

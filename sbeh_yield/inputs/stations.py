@@ -33,14 +33,20 @@ from __future__ import annotations
 
 import csv
 import warnings
+import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.counts import COLUMNS as COUNT_FILE_COLUMNS, _count, _hour
+from sbeh_yield.inputs.csvtable import read_csv_table, read_text
+from sbeh_yield.inputs.sumotools import open_maybe_gz
+from sbeh_yield.inputs.tomlio import check_keys, number
+from sbeh_yield.inputs.vehicles import load_vehicle_classes
 
 #: Columns a station counts file may have.
 COLUMNS = ("station", "direction", *COUNT_FILE_COLUMNS)
@@ -70,8 +76,6 @@ class StationCounts:
 
 def read_station_counts(path: str | Path, classes=None) -> StationCounts:
     """Read and check a station counts file (format in the module docstring)."""
-    from sbeh_yield.inputs.vehicles import load_vehicle_classes
-
     path = Path(path)
     classes = load_vehicle_classes() if classes is None else classes
     header, rows = _station_rows(path)
@@ -107,8 +111,6 @@ def read_station_counts(path: str | Path, classes=None) -> StationCounts:
 
 def _station_rows(path: Path):
     """Header and rows, the header checked for the station file's columns."""
-    from sbeh_yield.inputs.csvtable import read_text
-
     text = read_text(path)
     header_line = next((n for n, ln in enumerate(text.splitlines(), start=1)
                         if ln.strip() and not ln.lstrip().startswith("#")), None)
@@ -280,14 +282,10 @@ def _near(net, lon: float, lat: float, direction: str, radius_m: float, station,
 
 def node_positions(extract: str | Path, wanted: set[str]) -> dict[str, tuple[float, float]]:
     """``node id -> (lon, lat)`` of the ``wanted`` nodes of an OSM extract."""
-    import xml.etree.ElementTree as ET
-
-    from sbeh_yield.inputs.sumotools import open_maybe_gz as _open
-
     out = {}
     if not wanted:
         return out
-    with _open(Path(extract)) as fh:
+    with open_maybe_gz(Path(extract)) as fh:
         for _, el in ET.iterparse(fh, events=("end",)):
             if el.tag == "node":
                 if el.get("id") in wanted:
@@ -332,9 +330,6 @@ def parse_demand(table, *, file: Path, base: Path, net, bumps: pd.DataFrame) -> 
     ``counts`` without ``stations`` resolves the stations against the network here (``node/``
     stations then need a bump with that ``osm_id``). None when there is no table.
     """
-    from sbeh_yield.inputs.csvtable import read_csv_table
-    from sbeh_yield.inputs.tomlio import check_keys, number
-
     if table is None:
         return None
     if not isinstance(table, dict):
@@ -387,8 +382,6 @@ def _file(base: Path, rel, file: Path, fieldname: str) -> Path:
 
 def geh(simulated, counted):
     """GEH statistic of hourly flows [1]: ``sqrt(2 (M - C)^2 / (M + C))`` (0 where both are 0)."""
-    import numpy as np
-
     m = np.asarray(simulated, dtype=float)
     c = np.asarray(counted, dtype=float)
     s = m + c

@@ -9,6 +9,7 @@ import subprocess
 from pathlib import Path
 
 from sbeh_yield.errors import InputError
+from sbeh_yield import sumo as installed
 
 
 def open_maybe_gz(path: Path):
@@ -20,8 +21,6 @@ def open_maybe_gz(path: Path):
 
 def tool_env() -> dict[str, str]:
     """The environment of a SUMO tool: SUMO_HOME and the wheel's PROJ database."""
-    from sbeh_yield import sumo as installed
-
     home = installed.sumo_home()
     env = dict(os.environ, SUMO_HOME=str(home))
     proj = home / "data" / "proj"

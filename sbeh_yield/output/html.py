@@ -59,6 +59,7 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield import __version__
+from sbeh_yield.budgets.demand_fit import GEH_OK, GEH_SHARE_OK, fit_summary
 from sbeh_yield.output import report_figures as fig
 from sbeh_yield.io import atomic_path
 from sbeh_yield.budgets.economics import bump_energy
@@ -302,8 +303,6 @@ class _Report:
 
     def demand(self) -> dict:
         """How the demand was made (provenance ``demand_mode``/``demand_notes``) and the fit to the counts."""
-        from sbeh_yield.budgets.demand_fit import GEH_OK, GEH_SHARE_OK, fit_summary
-
         mode = self.p.get("demand_mode")
         notes = [str(n) for n in (self.p.get("demand_notes") or [])]
         fit = self.t.get("demand_fit")

@@ -53,6 +53,7 @@ import pyarrow.compute as pc
 
 from sbeh_yield.traffic import netprep
 from sbeh_yield.inputs.validate import check_period, check_seed
+from sbeh_yield.inputs.vehicles import classify
 from sbeh_yield.inputs import vehicles
 from sbeh_yield.inputs.sumocfg import run_config
 from sbeh_yield.traffic import driver
@@ -203,8 +204,6 @@ def station_meandata(scenario, work: Path, classes, pieces: dict | None = None) 
     stations of the scenario's ``[demand]`` that are not at a bump (the fit compares them with
     the counts, :mod:`sbeh_yield.budgets.demand_fit`); none without such stations. An edge the
     bumps split is counted on its first piece (``pieces``), under its own id."""
-    from sbeh_yield.inputs.vehicles import classify
-
     spec = getattr(scenario, "demand", None)
     if spec is None or spec.stations is None:
         return ()
