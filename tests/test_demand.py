@@ -108,9 +108,10 @@ def test_stations_map_to_edges_and_directions(tmp_path, net):
 
 @pytest.mark.parametrize("station, direction, words", [
     ("way/999", "both", "way/999 is not a road"),
+    ("way/20", "both", "way/20 is not a road of the network .* a footway"),  # the footway south of the grid
     ("way/41", "backward", "one-way road: counted backward"),
     ("edge:nope", "both", "unknown edge 'nope'"),
-    (f'"geo:{_lonlat(150, -200)[1]:.7f},{_lonlat(150, -200)[0]:.7f}"', "both", "no road within 30 m"),
+    (f'"geo:{_lonlat(150, -200)[1]:.7f},{_lonlat(150, -200)[0]:.7f}"', "both", "no road open to cars within 30 m"),
     ("node/5", "both", "not in the extract"),
     ("somewhere", "both", "unknown station"),
 ])

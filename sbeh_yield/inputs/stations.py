@@ -212,7 +212,9 @@ def _station_edges(station, direction, net, by_way, bump_edge, bump_osm, node_lo
     if station.startswith("way/"):
         edges = by_way.get(station[4:], [])
         if not edges:
-            raise InputError(f"OSM {station} is not a road of the network", file=path, field=where)
+            raise InputError(f"OSM {station} is not a road of the network (the network keeps the roads open to "
+                             "cars, trucks or buses: a footway, a cycleway or a way outside the extract is none)",
+                             file=path, field=where)
         cars = [e for e in edges if _car_edge(e)]
         if not cars:
             raise InputError(f"OSM {station} is not open to cars (a footway, a cycleway...)", file=path, field=where)
@@ -272,7 +274,7 @@ def _near(net, lon: float, lat: float, direction: str, radius_m: float, station,
         anything = net.getNeighboringEdges(x, y, radius_m, includeJunctions=False)
     near = sorted(((e, d) for e, d in anything if _car_edge(e)), key=lambda t: (t[1], t[0].getID()))
     if not near:
-        what = "only roads closed to cars (a footway, a cycleway...)" if anything else "no road"
+        what = "only roads closed to cars (a footway, a cycleway...)" if anything else "no road open to cars"
         raise InputError(f"{what} within {radius_m:g} m of lon {lon:.7f}, lat {lat:.7f}", file=path, field=where)
     best, dist = near[0]
     ways = _way_ids(best)
