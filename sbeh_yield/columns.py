@@ -20,7 +20,7 @@ from typing import Iterable
 
 from sbeh_yield.errors import InputError
 
-DTYPES = ("int64", "float64", "string", "bool")
+DTYPES = ("int64", "float64", "string", "bool", "list", "map")  # list, map: JSON arrays and objects (--json, GeoJSON)
 
 
 @dataclass(frozen=True)
@@ -345,6 +345,24 @@ _var("over_rating_share", "float64", "1", "share of axles that drove the generat
 _var("axles_total", "int64", "1", "axle crossings of the class at the bump in the swept axles")
 
 
+# --- the headline per bump (sbeh_yield/headline.py: terminal, --json, report.html, bumps.geojson) ------
+for _stat, _what in (("p50", "exceeded with 50 % probability"), ("p90", "exceeded with 90 % probability"),
+                     ("mean", "mean")):
+    _var(f"energy_delivered_kwh_per_day_{_stat}", "float64", "kWh/d",
+         f"delivered energy a day, {_what} (over every uncertainty source where the exceedance covers the row, "
+         "else over the seed-days)")
+_var("generator_energy_kwh_per_day", "float64", "kWh/d",
+     "generator energy a day, mean (before the rated chain's limits and the power electronics)")
+_var("clipped_energy_kwh_per_day", "float64", "kWh/d", "what the rated chain's limits cost a day, mean")
+_var("clipped_share", "float64", "1", "clipped energy over the converter's energy plus it")
+_var("energy_delivered_kwh_in_window", "float64", "kWh", "delivered energy in the simulated window, mean over seeds")
+_var("devices_run", "list", None, "devices the bump runs with the default battery (the worst seed decides)")
+_var("devices_need_battery_wh", "map", "Wh", "device -> the larger battery it runs with (the worst seed decides)")
+_var("delivered_share_by_class", "map", "1", "vehicle class -> its share of the delivered energy, largest first")
+_var("basis", "string", None, "where P50 and P90 come from: exceedance (every uncertainty source) or seed-days")
+_var("lon_deg", "float64", "deg", "longitude (WGS 84) from the network's projection")
+_var("lat_deg", "float64", "deg", "latitude (WGS 84) from the network's projection")
+
 _RUN_KEYS = ("seed", "day_type", "design", "bump_id")
 _CLIPPED_WH = ("clipped_speed_wh", "clipped_voltage_wh", "clipped_cutin_wh", "clipped_current_wh", "clipped_power_wh")
 
@@ -417,6 +435,23 @@ TABLES: dict[str, Table] = {t.name: t for t in (
            "cover_stored_change_wh", "winding_loss_wh", "clipped_energy_wh", "power_electronics_loss_wh", "battery_spilled_wh",
            "battery_charge_loss_wh", "battery_self_discharge_wh", "battery_discharge_loss_wh",
            "battery_stored_change_wh", "used_wh", "unserved_load_wh", "residual_wh")),
+    Table("headline", "one bump (per design and day type where several): what the terminal, --json and "
+                      "report.html show",
+          ("design", "day_type", "bump_id", "energy_delivered_kwh_per_day_p50", "energy_delivered_kwh_per_day_p90",
+           "energy_delivered_kwh_per_day_mean", "vehicles_per_day", "generator_energy_kwh_per_day",
+           "clipped_energy_kwh_per_day", "clipped_share", "energy_delivered_kwh_in_window", "devices_run",
+           "devices_need_battery_wh", "delivered_share_by_class", "basis"),
+          overrides=(("vehicles_per_day", "1/d", "vehicles a day, mean (a window: expanded by its profile)"),)),
+    Table("bumps_geojson", "one bump: the properties of its Point feature in bumps.geojson (WGS 84)",
+          ("bump_id", "design", "day_type", "edge", "pos_m", "x_m", "y_m", "lon_deg", "lat_deg",
+           "energy_delivered_kwh_per_day_p50", "energy_delivered_kwh_per_day_p90", "energy_delivered_kwh_per_day_mean",
+           "vehicles_per_day", "generator_energy_kwh_per_day", "devices_run", "devices_need_battery_wh"),
+          overrides=(("x_m", "m", "network x coordinate of the bump"), ("y_m", "m", "network y coordinate of the bump"),
+                     ("edge", None, "SUMO edge id of the bump (opaque string)"))),
+    Table("site_candidates_geojson", "one candidate site: the properties of its Point feature in "
+                                     "site_candidates.geojson (WGS 84)",
+          ("rank", "bump_id", "edge", "pos_m", "x_m", "y_m", "lon_deg", "lat_deg", "eligible", "reason",
+           "est_vehicles_per_day", "est_energy_delivered_wh_per_day", "score", "rerun_energy_delivered_wh_per_day")),
     Table("bump_costs", "what one bump costs the traffic in the period",
           ("bump_id", "period_s", "vehicles", "time_loss_s", "time_loss_per_vehicle_s", "extra_fuel_kg",
            "extra_fuel_energy_kwh", "extra_electricity_wh", "extra_energy_kwh", "extra_energy_per_vehicle_wh",

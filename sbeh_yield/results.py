@@ -16,9 +16,6 @@ import pandas as pd
 
 from sbeh_yield import columns
 
-#: A device "runs" at a bump when it runs in at least this share of the seeds.
-RUNS_SEED_SHARE = 0.5
-
 
 @dataclass(kw_only=True)
 class Result:
@@ -94,91 +91,23 @@ class CountsResult(Result):
 
 
 def bump_table(result: Result) -> pd.DataFrame:
-    """The per-bump summary printed at the end of a run, per design and day type where several ran.
+    """The per-bump headline of a result (:func:`sbeh_yield.headline.headline` of its report
+    tables as the page reads them), the table ``run`` and ``counts`` print and ``--json`` gives:
+    the same numbers as ``report.html``."""
+    from sbeh_yield.headline import headline
+    from sbeh_yield.output.report_inputs import result_tables
 
-    Per seed: vehicles and energy per simulated day; then the mean over seeds. A window shorter
-    than a day is never scaled to a day by its length: the day is the window expanded by the
-    stated hourly profile (the ``window`` table; its name in the ``profile`` column), and the
-    window's own energy is shown beside it (``kwh_in_window``). A device is listed under ``runs``
-    when it runs in at least :data:`RUNS_SEED_SHARE` of the seeds.
-    """
-    daily = result.daily
-    keys = [k for k in ("design", "day_type") if k in daily.columns] + ["bump_id"]
-    clipped = daily["clipped_energy_wh"] if "clipped_energy_wh" in daily else pd.Series(0.0, index=daily.index)
-    per_seed = daily.assign(clipped_energy_wh=clipped).groupby(keys + ["seed"], sort=True).agg(
-        energy_wh=("energy_wh", "sum"), vehicles=("vehicles", "sum"), duration_s=("duration_s", "sum"),
-        energy_load_wh=("energy_load_wh", "sum"), clipped_energy_wh=("clipped_energy_wh", "sum"))
-    days = per_seed["duration_s"].to_numpy() / 86400.0
-    per_seed["kwh_per_day"] = per_seed["energy_wh"].to_numpy() / 1000.0 / days
-    per_seed["vehicles_per_day"] = per_seed["vehicles"].to_numpy() / days
-    per_seed["clipped_kwh_per_day"] = per_seed["clipped_energy_wh"].to_numpy() / 1000.0 / days
-    per_seed["clipped_share"] = clipped_share(per_seed["energy_load_wh"], per_seed["clipped_energy_wh"])
-    window = getattr(result, "window", None)
-    if window is not None and len(window):
-        w = window.set_index(keys + ["seed"])
-        per_seed["kwh_in_window"] = per_seed["energy_wh"].to_numpy() / 1000.0
-        per_seed["kwh_per_day"] = w["energy_wh_per_day_estimate"].reindex(per_seed.index).to_numpy() / 1000.0
-        per_seed["vehicles_per_day"] = w["vehicles_per_day_estimate"].reindex(per_seed.index).to_numpy()
-    cols = ["kwh_per_day", "vehicles_per_day", "clipped_kwh_per_day", "clipped_share"] + (
-        ["kwh_in_window"] if "kwh_in_window" in per_seed else [])
-    means = per_seed.groupby(level=keys, sort=False)[cols].mean()
-    order = daily[keys].drop_duplicates()
-    means = means.reindex(pd.MultiIndex.from_frame(order) if len(keys) > 1 else pd.Index(order[keys[0]]))
-    classes = result.classes.groupby(keys + ["class_key"])["energy_wh"].sum()
-    sz = result.sizing
-    runs = sz[sz["verdict_code"] == "runs"].groupby(keys + ["device"]).size() / len(result.seeds)
-    can_run = runs[runs >= RUNS_SEED_SHARE].reset_index().groupby(keys)["device"].agg(
-        lambda d: ", ".join(sorted(d)))
-    rows = []
-    for key, row in means.iterrows():
-        key = key if isinstance(key, tuple) else (key,)
-        out = dict(zip(keys, key))
-        out.update(vehicles_per_day=row["vehicles_per_day"], kwh_per_day=row["kwh_per_day"],
-                   mean_power_w=row["kwh_per_day"] * 1000.0 / 24.0,
-                   clipped_kwh_per_day=row["clipped_kwh_per_day"], clipped_share=row["clipped_share"],
-                   **({"kwh_in_window": row["kwh_in_window"],
-                       "profile": str(window["profile"].iloc[0])} if "kwh_in_window" in row else {}),
-                   share_by_class=_top_classes(classes, key), runs=can_run.get(key if len(key) > 1 else key[0], "-"))
-        rows.append(out)
-    table = pd.DataFrame(rows)
-    for col in ("design", "day_type"):  # show them only where they tell bumps apart
-        if col in table and table[col].nunique() <= 1:
-            table = table.drop(columns=col)
-    return table
-
-
-#: ``sbeh-yield run`` shows the energy the ratings clip at a bump where it is above this share.
-CLIPPED_SHOWN_SHARE = 0.01
-
-
-def clipped_share(load_wh, clipped_wh):
-    """Share of the load-side energy the ratings clip: ``clipped / (converter + clipped)`` (0 where none)."""
-    import numpy as np
-
-    load = np.asarray(load_wh, dtype=float)
-    clip = np.asarray(clipped_wh, dtype=float)
-    total = load + clip
-    return np.divide(clip, total, out=np.zeros_like(total), where=total > 0)
+    return headline(result_tables(result))
 
 
 def bump_table_json(table: pd.DataFrame) -> str:
-    """The per-bump table as a JSON array of objects (``--json``)."""
-    return table.to_json(orient="records", double_precision=6)
+    """The per-bump table as a JSON array of objects (``--json``): numbers rounded to what the model
+    resolves, device lists as arrays, shares and batteries as objects."""
+    import json
 
+    from sbeh_yield.headline import records
 
-def _top_classes(classes: pd.Series, key: tuple) -> str:
-    """The three classes with the most energy at one bump, with their shares."""
-    if not len(classes):
-        return ""
-    try:
-        energy = classes.loc[key]
-    except KeyError:
-        return ""
-    total = energy.sum()
-    if not total > 0:
-        return ""
-    top = (energy / total).sort_values(ascending=False, kind="stable").head(3)
-    return ", ".join(f"{k} {v:.0%}" for k, v in top.items())
+    return json.dumps(records(table), ensure_ascii=False, allow_nan=False)
 
 
 def year_table(result: RunResult) -> pd.DataFrame | None:
@@ -199,4 +128,4 @@ def year_table(result: RunResult) -> pd.DataFrame | None:
     return table.drop(columns="design") if table["design"].nunique() <= 1 else table
 
 
-__all__ = ["Result", "RunResult", "CountsResult", "bump_table", "year_table", "RUNS_SEED_SHARE"]
+__all__ = ["Result", "RunResult", "CountsResult", "bump_table", "bump_table_json", "year_table"]

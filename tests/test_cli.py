@@ -56,8 +56,18 @@ def test_counts_json_is_the_bump_table_alone(tmp_path, capsys):
     assert main(["counts", str(data_dir() / "counts" / "sample_counts.csv"), "--out", str(tmp_path), "--no-plots",
                  "--json", "-q"]) == 0
     rows = json.loads(capsys.readouterr().out)
-    assert [r["bump_id"] for r in rows] == ["b1"] and rows[0]["kwh_per_day"] > 0
-    assert {"vehicles_per_day", "kwh_per_day", "mean_power_w", "share_by_class", "runs"} <= set(rows[0])
+    assert [r["bump_id"] for r in rows] == ["b1"] and rows[0]["energy_delivered_kwh_per_day_p50"] > 0
+    # the headline's names (sbeh_yield.headline): delivered P50/P90 first, generator energy named as such
+    keys = list(rows[0])
+    assert keys[1:3] == ["energy_delivered_kwh_per_day_p50", "energy_delivered_kwh_per_day_p90"]
+    assert {"vehicles_per_day", "generator_energy_kwh_per_day", "delivered_share_by_class", "devices_run"} <= set(keys)
+    # numbers and arrays, not comma-joined strings; rounded to 3 significant digits, no float noise
+    r = rows[0]
+    assert isinstance(r["devices_run"], list) and isinstance(r["delivered_share_by_class"], dict)
+    assert all(isinstance(v, float) for v in r["delivered_share_by_class"].values())
+    numbers = [v for k, v in r.items() if isinstance(v, float)] + list(r["delivered_share_by_class"].values())
+    assert all(v == 0 or abs(v) >= 1e-6 for v in numbers)
+    assert all(float(f"{v:.3g}") == v for v in numbers)
 
 
 def test_library_parameters_show_as_flags(tmp_path, capsys):

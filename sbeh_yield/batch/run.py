@@ -40,7 +40,7 @@ from sbeh_yield.inputs import daytypes
 from sbeh_yield.inputs.design import design_path
 from sbeh_yield.inputs.scenario import Scenario, load_scenario
 from sbeh_yield.inputs.validate import check_period, check_seed_count
-from sbeh_yield.output.parquet import write_parquet
+from sbeh_yield.output.parquet import share_mode, write_parquet
 from sbeh_yield.results import RunResult
 
 #: The traffic tables a unit keeps in the store before its harvest.
@@ -171,6 +171,7 @@ def _keep_traffic(folder: Path, crossings: pd.DataFrame, axles: pd.DataFrame, st
             write_parquet(crossings, tmp / "crossings.parquet", table="crossings")
             write_parquet(axles, tmp / "axles.parquet", table="axles")
             (tmp / "stats.json").write_text(json.dumps(stats, sort_keys=True, default=str))
+            share_mode(tmp, folder=True)
             try:
                 os.rename(tmp, folder)
             except OSError:  # another unit kept the same traffic first

@@ -18,7 +18,7 @@ from typing import Iterable
 import pandas as pd
 
 from sbeh_yield.batch.units import Unit
-from sbeh_yield.output.parquet import write_parquet
+from sbeh_yield.output.parquet import share_mode, write_parquet
 
 #: The tables of one unit, each a Parquet file in its store folder.
 PARTS = ("crossings", "axles", "hourly", "daily", "classes", "sizing", "soc", "losses")
@@ -57,6 +57,7 @@ class UnitStore:
             for name in PARTS:
                 write_parquet(frames[name], tmp / f"{name}.parquet", provenance=prov, table=name)
             (tmp / MANIFEST).write_text(json.dumps(manifest, indent=1, sort_keys=True, default=str))
+            share_mode(tmp, folder=True)  # mkdtemp's 0700 -> what the umask gives a folder
             try:
                 os.rename(tmp, final)
             except OSError:  # already there (another run finished it first): keep that one

@@ -72,30 +72,29 @@ class Progress:
 
 
 def print_bump_table(table) -> None:
-    """The per-bump summary on stdout, numbers rounded for reading; the energy the generator's and
-    converter's ratings clip is shown where it is above 1 % of the load-side energy."""
+    """The per-bump headline on stdout, as report.html shows it (:func:`sbeh_yield.headline.text_table`:
+    the same columns, labels, units and digits), with a note on what P50/P90 and "per day" rest on."""
     import pandas as pd
 
-    from sbeh_yield.results import CLIPPED_SHOWN_SHARE
+    from sbeh_yield.headline import text_table
 
-    table = table.copy()
-    shown = table["clipped_share"] > CLIPPED_SHOWN_SHARE if "clipped_share" in table else None
-    if shown is not None and shown.any():
-        table["clipped"] = [f"{kwh:.3f} kWh/d ({share:.0%})" if show else "-" for kwh, share, show
-                            in zip(table["clipped_kwh_per_day"], table["clipped_share"], shown)]
-    table = table.drop(columns=[c for c in ("clipped_kwh_per_day", "clipped_share") if c in table])
-    with pd.option_context("display.width", 200, "display.max_columns", 20, "display.max_colwidth", 70):
-        print(table.to_string(index=False, formatters={
-            "vehicles_per_day": "{:,.0f}".format, "kwh_per_day": "{:.3f}".format, "kwh_in_window": "{:.3f}".format,
-            "mean_power_w": "{:.2f}".format}))
-    if "clipped" in table:
+    headers, rows = text_table(table)
+    shown = pd.DataFrame(rows, columns=headers)
+    with pd.option_context("display.width", 250, "display.max_columns", 30, "display.max_colwidth", 80):
+        print(shown.to_string(index=False))
+    basis = table["basis"].iloc[0] if "basis" in table and len(table) else "seed-days"
+    print("(P50, P90: the daily delivered energy exceeded with 50 % and 90 % probability "
+          + ("over every uncertainty source, exceedance.parquet" if basis == "exceedance" else
+             "over the simulated seed-days") + "; delivered: after the rated chain and the power electronics; "
+          "generator energy: before them; devices: the worst seed decides)")
+    if "clipped by the ratings [kWh/day]" in headers:
         print("(clipped: what the rated chain's limits cost, not delivered: the winding's extra loss while the brake "
               "chopper holds the bus at the generator's speed or the converter's voltage limit, and the bus energy the "
               "chopper burns below the converter's start-up voltage or above its ratings; share of the converter's "
               "energy plus it; per limit in daily.parquet and report.html; docs/physics.md, Rated chain)")
-    if "profile" in table:
-        print(f"(a window shorter than a day: per day is the window expanded by the hourly profile "
-              f"'{table['profile'].iloc[0]}', window.parquet; kwh_in_window is as simulated)")
+    if "energy_delivered_kwh_in_window" in table:
+        print("(a window shorter than a day: per day is the window expanded by its hourly profile, window.parquet; "
+              "'delivered in the simulated window' is as simulated)")
 
 
 def print_year_table(result) -> None:

@@ -485,11 +485,11 @@ def _write_config(folder: Path, demand: Demand) -> Path:
 def _usual_permissions(folder: Path) -> None:
     """The folder and its files as a plain ``mkdir``/``open`` makes them (temporary files and
     folders are private to the user)."""
-    umask = os.umask(0)
-    os.umask(umask)
-    os.chmod(folder, 0o777 & ~umask)
+    from sbeh_yield.output.parquet import share_mode
+
+    share_mode(folder, folder=True)
     for p in folder.iterdir():
-        os.chmod(p, 0o666 & ~umask)
+        share_mode(p)
 
 
 def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand(), *,

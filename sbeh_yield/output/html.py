@@ -51,7 +51,6 @@ from __future__ import annotations
 import base64
 import json
 import math
-import os
 from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence
 
@@ -59,6 +58,7 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield import __version__
+from sbeh_yield.headline import num  # noqa: F401 - the one number format (also the terminal's)
 from sbeh_yield.output import report_figures as fig
 from sbeh_yield.output.parquet import atomic_path
 
@@ -96,25 +96,6 @@ EXPECTED = {
 
 
 # --- formatting ------------------------------------------------------------------------------
-
-def num(v, digits: int = 3, *, inf: str = "never") -> str:
-    """A number for reading: ``digits`` significant digits, thousands separators, no exponent."""
-    if v is None:
-        return "–"
-    try:
-        x = float(v)
-    except (TypeError, ValueError):
-        return str(v)
-    if math.isnan(x):
-        return "–"
-    if math.isinf(x):
-        return inf
-    if x == 0:
-        return "0"
-    mag = math.floor(math.log10(abs(x)))
-    decimals = max(0, digits - 1 - mag)
-    return f"{x:,.{decimals}f}"
-
 
 def cell(text, cls: str = "") -> dict:
     return {"text": str(text), "cls": cls}
@@ -167,30 +148,17 @@ class _Report:
 
     # shared numbers
     def _bump_energy(self) -> pd.DataFrame:
-        from sbeh_yield.studies.economics import bump_energy
+        """The headline per bump (:func:`sbeh_yield.headline.headline`): what the terminal shows too."""
+        from sbeh_yield.headline import headline
 
-        e = bump_energy(self.t["daily"])
-        exc = self.t.get("exceedance")
-        if exc is not None and len(exc) and "design" not in e.columns:
-            # P50/P90 as probabilities of exceedance over every uncertainty source (budgets.exceedance)
-            x = exc.groupby("bump_id")[["energy_delivered_wh_per_day_mean", "energy_delivered_wh_per_day_p50",
-                                        "energy_delivered_wh_per_day_p90"]].first() / 1000.0
-            for stat in ("mean", "p50", "p90"):
-                e[f"energy_delivered_kwh_per_day_{stat}"] = e["bump_id"].map(
-                    x[f"energy_delivered_wh_per_day_{stat}"]).to_numpy()
-            e.attrs["exceedance"] = True
-        d = self.t.get("daily_simulated", self.t["daily"])
-        if "vehicles" in d.columns:
-            d = d[d["duration_s"] > 0]
-            v = (d["vehicles"] * 86400.0 / d["duration_s"]).groupby(d["bump_id"]).mean()
-            e["vehicles_per_day"] = e["bump_id"].map(v).to_numpy()
-        return e
+        return headline(self.t)
 
     def _window_warning(self) -> list[str]:
         if self.energy is None or not len(self.energy):
             return []
         out = []
-        h = float(self.energy["simulated_hours_per_day"].min())
+        d = self.t["daily"][self.t["daily"]["duration_s"] > 0]
+        h = float(d.groupby("bump_id")["duration_s"].mean().min()) / 3600.0 if len(d) else 0.0
         if "daily_simulated" in self.t and self.t["daily_simulated"] is not None:
             sim = self.t["daily_simulated"]
             hours = float(sim["duration_s"].max()) / 3600.0 if len(sim) else 0.0
@@ -202,8 +170,8 @@ class _Report:
             out.append(f"Only {h:.3g} h of each day were simulated. Figures per day scale that window to "
                        "24 h, which overstates a day if the window is a busy period; run the full day for a "
                        "decision.")
-        n = int(self.energy["seed_days"].min())
-        if self.energy.attrs.get("exceedance"):
+        n = int(d.groupby("bump_id").size().min()) if len(d) else 0
+        if self._exceedance():
             out.append("P50 and P90 are the daily energies exceeded with 50 % and 90 % probability over every "
                        "uncertainty source (exceedance.parquet; each source's share in uncertainty.parquet).")
         elif n < 10:
@@ -241,21 +209,16 @@ class _Report:
     def answer(self) -> dict:
         if self.energy is None:
             return {"missing": _why_missing(self.t, "daily")}
-        e = self.energy.sort_values("energy_delivered_kwh_per_day_p50", ascending=False)
-        runs = self._runs_by_bump()
-        no_runs = "sizing not computed" if runs is None else "none"
-        runs = runs or {}
+        from sbeh_yield.headline import TEXT_COLUMNS, shown, text_table
+
+        e = self.energy.sort_values("energy_delivered_kwh_per_day_p50", ascending=False, kind="stable")
         lcoe = self._by_bump("economics_bumps", "lcoe_p50")
-        p90 = "P90 (exceeded with 90 % probability)" if e.attrs.get("exceedance") else "P90 (exceeded 90 % of days)"
-        headers = ["bump", "vehicles per day", "delivered kWh/day, mean", "P50", p90, "devices it runs (battery)",
-                   f"cost of energy, P50 [{self.currency}/kWh]"]
-        rows = []
-        for r in e.itertuples():
-            rows.append([cell(_bump_label(r)), ncell(getattr(r, "vehicles_per_day", math.nan)),
-                         ncell(r.energy_delivered_kwh_per_day_mean), ncell(r.energy_delivered_kwh_per_day_p50),
-                         ncell(r.energy_delivered_kwh_per_day_p90),
-                         cell(runs.get(r.bump_id, no_runs)),
-                         ncell(lcoe.get(r.bump_id, math.nan), inf="no energy")])
+        headers, text = text_table(e)  # as the terminal shows it
+        headers = headers + [f"cost of energy, P50 [{self.currency}/kWh]"]
+        kinds = ["" if c in TEXT_COLUMNS else "num" for c in shown(e)]
+        rows = [[cell(t[0])] + [cell(v, k) for v, k in zip(t[1:], kinds)]
+                + [ncell(lcoe.get(b, math.nan), inf="no energy")] for t, b in zip(text, e["bump_id"])]
+        runs = "devices_run" in e and e["devices_run"].map(bool).any()
         best = e.iloc[0]
         p50 = best["energy_delivered_kwh_per_day_p50"]
         power = f"a mean power of {num(p50 * 1000.0 / 24.0)} W"
@@ -268,29 +231,19 @@ class _Report:
                     f"electronics); the best, {best['bump_id']}, delivers {num(p50)} kWh a day, {power}."]
         if runs:
             lead.append("Devices are named where the bump runs them with no loss of load in the steady state "
-                        "(the worst traffic seed decides); the battery is the one the sizing needs.")
+                        "(the worst traffic seed decides): with the default battery, or with the larger one named.")
         return {"lead": lead, "warnings": self._window_warning(),
                 "tables": [table("Energy delivered per bump", headers, rows,
                                  "P50 and P90: the daily energy exceeded with 50 % and 90 % probability over every "
-                                 "uncertainty source (exceedance.parquet), as in wind and solar yield assessments."
-                                 if e.attrs.get("exceedance") else
+                                 "uncertainty source (exceedance.parquet), as in wind and solar yield assessments. "
+                                 "Generator energy: before the rated chain's limits and the power electronics."
+                                 if self._exceedance() else
                                  "P50: the median seed-day; P90: the value exceeded on 90 % of the seed-days "
-                                 "(the 10th percentile), as in wind and solar yield assessments.")]}
+                                 "(the 10th percentile), as in wind and solar yield assessments. Generator energy: "
+                                 "before the rated chain's limits and the power electronics.")]}
 
-    def _runs_by_bump(self) -> dict[str, str] | None:
-        if not _has(self.t, "sizing"):
-            return None
-        worst = _worst_seed(self.t["sizing"])
-        out = {}
-        for bump, g in worst.groupby("bump_id", sort=True):
-            parts = []
-            for r in g.sort_values("device").itertuples():
-                if r.verdict_code == "runs":
-                    parts.append(f"{r.device} ({num(r.battery_wh)} Wh)")
-                elif r.verdict_code == "needs_larger_battery":
-                    parts.append(f"{r.device} (needs ≥ {num(r.min_battery_wh, 2)} Wh)")
-            out[bump] = ", ".join(parts) or "none"
-        return out
+    def _exceedance(self) -> bool:
+        return self.energy is not None and len(self.energy) and self.energy["basis"].iloc[0] == "exceedance"
 
     def _by_bump(self, name: str, column: str) -> dict:
         df = self.t.get(name)
@@ -616,7 +569,4 @@ def render_report(tables: Mapping[str, pd.DataFrame | None], path: str | Path, *
     text = render_html(tables, provenance, title=title, currency=currency, notes=notes)
     with atomic_path(path) as tmp:
         tmp.write_text(text, encoding="utf-8")
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # a page to share: the usual file mode, not mkstemp's 0600
     return Path(path)
