@@ -18,6 +18,7 @@ from sbeh_yield.inputs.design import design_path, load_design
 from sbeh_yield.inputs.validate import check_seed
 from sbeh_yield.paths import data_dir
 from sbeh_yield.results import CountsResult
+from sbeh_yield.software import versions
 
 DEFAULT_DESIGN = "paper-prototype"
 
@@ -64,7 +65,7 @@ def harvest_counts(path: str | Path, *, seed: int = 1, design: str | Path | None
     provenance = {"counts_file": str(path), "seeds": [seed], "design": [d.name], "drive": drive,
                   "crossing_speed_kmh": crossing_speed_kmh, "begin_s": begin, "end_s": end,
                   "config_hash": config_hash(path, design_path(design or DEFAULT_DESIGN), options),
-                  "assessment_notes": notes}
+                  "assessment_notes": notes, "software": versions()}
     return CountsResult(source=path, seeds=(seed,), drive=drive, design=d, counts=counts, crossings=crossings,
                         summary=budget.seed_summary(tables["daily"]), provenance=provenance,
                         **{k: tables[k] for k in ("axles", "hourly", "daily", "classes", "sizing", "soc")}, **assessed)

@@ -42,6 +42,7 @@ from sbeh_yield.inputs.scenario import Scenario, load_scenario
 from sbeh_yield.inputs.validate import check_period, check_seed_count
 from sbeh_yield.output.parquet import share_mode, write_parquet
 from sbeh_yield.results import RunResult
+from sbeh_yield.software import versions
 
 #: The traffic tables a unit keeps in the store before its harvest.
 TRAFFIC_PARTS = ("crossings", "axles")
@@ -290,7 +291,7 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
         "days_per_year": {d.name: d.days_per_year for d in chosen},
         "config_hash": text_digest("".join(u.key for u in units)),
         "unit_keys": [u.key for u in units], "assessment_notes": notes,
-        "traffic": accounting.summarize(units, stats_of),
+        "traffic": accounting.summarize(units, stats_of), "software": versions(),
     }
     return RunResult(scenario=scenario, seeds=seed_list, drive=drive, designs=first, provenance=provenance,
                      day_types=all_types, day_types_run=tuple(d.name for d in chosen), units=units,
@@ -369,7 +370,7 @@ def _manifest(unit, scenario, day_type, stats: dict, engine: str) -> dict:
     return {"key": unit.key, "unit": asdict(unit), "day_type": day_type.spec(),
             "inputs": unit_inputs(unit, scenario, day_type),
             "provenance": {"package": "sbeh-yield", "version": __version__, "scenario": scenario.name,
-                           "engine": engine, "code": code_digest()},
+                           "engine": engine, "code": code_digest(), "software": versions()},
             "stats": stats, "written_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
 
 

@@ -20,7 +20,7 @@ def register(sub) -> None:
                     "each candidate's energy, choose the best under the constraints, re-run them "
                     "as real bumps and report estimate, re-run, traffic cost and comfort side by "
                     "side (site_ranking.parquet, site_candidates.parquet, chosen_bumps.csv, "
-                    "site_map.png).")
+                    "site_map.png; site_candidates.geojson where the network has a projection).")
     p.add_argument("scenario", metavar="SCENARIO_DIR", help="scenario folder (or its scenario.toml)")
     p.add_argument("--candidates", default="all", metavar="all|FILE",
                    help="'all' (generated along every drivable edge) or a CSV like bumps.csv "
@@ -128,7 +128,7 @@ def run(args) -> int:
 
     _check(args)
     check_out(args.out, ["site_ranking.parquet", "site_candidates.parquet", "chosen_bumps.csv", "site_map.png",
-                         "report.html"])
+                         "report.html", "site_candidates.geojson"])
 
     def progress(stage: str, t: float, n: int) -> None:
         if not args.quiet:

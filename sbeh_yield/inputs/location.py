@@ -87,6 +87,15 @@ def network_geometry(net_file: str | Path, bumps: pd.DataFrame) -> tuple[pd.Data
     return locations, roads
 
 
+def lonlat_of(net_file: str | Path, xs, ys) -> tuple[np.ndarray, np.ndarray] | None:
+    """Longitude and latitude [deg] (WGS 84) of network points ``xs, ys`` [m], or None where the
+    network has no projection."""
+    net = _read_net(net_file)
+    if not _has_projection(net):
+        return None
+    return _lonlat(net, list(xs), list(ys), True)
+
+
 def site_lonlat(bump_locations: pd.DataFrame) -> tuple[float, float] | None:
     """Mean (lon, lat) [deg] of the bumps, or None where the network has no projection."""
     if not len(bump_locations) or "lat_deg" not in bump_locations:

@@ -260,8 +260,12 @@ class _Report:
         roads = self.t.get("roads")
         geo = "lat_deg" in loc and bool(np.isfinite(loc["lat_deg"].to_numpy(dtype=float)).all())
         site = self.p.get("site_lon_lat_deg")
-        lead = ["Longitude and latitude from the network's projection." if geo else
-                "The network has no geographic projection: positions are the network's x/y in metres. "
+        lead = ["Longitude and latitude from the network's projection (WGS 84); bumps.geojson has each bump there "
+                "with its delivered P50/P90, vehicles per day and the devices it runs, for a GIS or a web map."
+                if geo else
+                "The network has no geographic projection: positions are the network's x/y in metres, and no "
+                "bumps.geojson was written (GeoJSON is longitude/latitude; a network imported from OpenStreetMap, "
+                "`sbeh-yield osm`, or converted with netconvert --proj.utm has one). "
                 + (f"The site's location was given separately (longitude {site[0]}, latitude {site[1]} deg)."
                    if site else "The site's location is missing (give --latitude and --longitude for the solar "
                                 "comparison).")]

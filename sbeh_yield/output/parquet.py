@@ -14,6 +14,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from sbeh_yield import __version__, columns
+from sbeh_yield.software import versions
 
 
 def current_umask() -> int:
@@ -84,7 +85,7 @@ def to_arrow(df: pd.DataFrame, units: Mapping[str, str] | None = None,
         unit = units.get(field.name)
         fields.append(field.with_metadata({"unit": unit}) if unit else field)
     meta = dict(arrow.schema.metadata or {})
-    prov = {"package": "sbeh-yield", "version": __version__, **(provenance or {})}
+    prov = {"package": "sbeh-yield", "version": __version__, "software": versions(), **(provenance or {})}
     if table is not None:
         prov.setdefault("table", table)
     meta[b"sbeh_yield"] = json.dumps(prov, sort_keys=True, default=str).encode()

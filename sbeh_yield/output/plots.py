@@ -171,16 +171,20 @@ def plot_soc(soc: pd.DataFrame, path: str | Path, *, seed: int | None = None) ->
     return _save(fig, path)
 
 
-def plot_network_map(net_file: str | Path, bumps: pd.DataFrame, energy_wh_per_day: pd.Series, path: str | Path,
-                     *, title: str = "") -> Path:
-    """The road network (sumolib) with each bump as a dot coloured by its daily energy [Wh/day].
+def network_map(net_file: str | Path, bumps: pd.DataFrame, energy_kwh_per_day: pd.Series, *, title: str = "",
+                what: str = "delivered energy, P50 [kWh/day]") -> Figure:
+    """The road network (sumolib) with each bump as a dot coloured by ``energy_kwh_per_day``
+    (indexed by bump id; ``what`` names it with its unit, on the colour bar), labels placed
+    without overlaps (:func:`sbeh_yield.output.labels.place_labels`).
 
-    ``bumps`` needs ``bump_id, edge, pos_m`` (lane-0 position [m]); ``energy_wh_per_day`` is
-    indexed by bump id.
+    ``bumps`` needs ``bump_id, edge, pos_m`` (lane-0 position [m]).
     """
     import sumolib
     from matplotlib.collections import LineCollection
     from sumolib.geomhelper import positionAtShapeOffset
+
+    from sbeh_yield.output.labels import place_labels
+    from sbeh_yield.output.report_figures import plain
 
     _need(bumps, ["bump_id", "edge", "pos_m"], "bumps")
     net = sumolib.net.readNet(str(net_file))
@@ -191,19 +195,25 @@ def plot_network_map(net_file: str | Path, bumps: pd.DataFrame, energy_wh_per_da
         x, y = positionAtShapeOffset(lane.getShape(), float(row.pos_m))
         xs.append(x)
         ys.append(y)
-        values.append(float(energy_wh_per_day.get(row.bump_id, 0.0)))
-        labels.append(str(row.bump_id))
+        values.append(float(energy_kwh_per_day.get(row.bump_id, 0.0)))
+        labels.append(plain(row.bump_id))
     fig = Figure(figsize=(8, 7), layout="constrained")
     ax = fig.add_subplot()
     ax.add_collection(LineCollection(segments, colors="0.6", linewidths=1.0))
     points = ax.scatter(xs, ys, c=values, cmap="viridis", s=90, edgecolors="k", zorder=3,
                         vmin=0.0, vmax=max(values + [1e-9]))
-    for x, y, label in zip(xs, ys, labels):
-        ax.annotate(label, (x, y), xytext=(5, 5), textcoords="offset points", fontsize=8)
-    fig.colorbar(points, ax=ax, label="harvested energy [Wh/day]")
+    fig.colorbar(points, ax=ax, label=what)
     ax.set_aspect("equal")
+    ax.margins(0.05)
     ax.autoscale_view()
-    ax.set_xlabel("x [m]")
+    ax.set_xlabel("x [m] (network coordinates)")
     ax.set_ylabel("y [m]")
-    ax.set_title(title or "Bumps coloured by daily yield")
-    return _save(fig, path)
+    ax.set_title(title or f"Bumps coloured by {what}")
+    place_labels(ax, xs, ys, labels, marker_radius_pt=5.5)
+    return fig
+
+
+def plot_network_map(net_file: str | Path, bumps: pd.DataFrame, energy_kwh_per_day: pd.Series, path: str | Path,
+                     *, title: str = "", what: str = "delivered energy, P50 [kWh/day]") -> Path:
+    """:func:`network_map` written to ``path`` (PNG)."""
+    return _save(network_map(net_file, bumps, energy_kwh_per_day, title=title, what=what), path)

@@ -15,6 +15,7 @@ import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
+from sbeh_yield.output.labels import place_labels
 from sbeh_yield.output.plots import CLASS_ORDER
 
 DPI = 100
@@ -40,7 +41,8 @@ def _per_day(df: pd.DataFrame, column: str) -> pd.Series:
 
 
 def bump_map(bump_locations: pd.DataFrame, roads: pd.DataFrame | None, energy_kwh_per_day: pd.Series) -> bytes:
-    """Bumps coloured by delivered energy [kWh/d] over the roads, in lon/lat or x/y [m], with a scale bar.
+    """Bumps coloured by delivered energy, P50 [kWh/d], over the roads, in lon/lat or x/y [m], with a
+    scale bar; labels placed without overlaps (:func:`sbeh_yield.output.labels.place_labels`).
 
     ``bump_locations``: ``bump_id, x_m, y_m[, lon_deg, lat_deg]``; ``roads``: ``road_id, point,
     x_m, y_m[, lon_deg, lat_deg]`` (shape points in order); lon/lat are used where every bump
@@ -62,10 +64,7 @@ def bump_map(bump_locations: pd.DataFrame, roads: pd.DataFrame | None, energy_kw
     values = bump_locations["bump_id"].map(energy_kwh_per_day).fillna(0.0).to_numpy(dtype=float)
     pts = ax.scatter(bump_locations[xc], bump_locations[yc], c=values, cmap="viridis", s=110, edgecolors="k",
                      zorder=3, vmin=0.0, vmax=max(values.max() if len(values) else 0.0, 1e-9))
-    for row, v in zip(bump_locations.itertuples(), values):
-        ax.annotate(plain(row.bump_id), (getattr(row, xc), getattr(row, yc)), xytext=(6, 6),
-                    textcoords="offset points", fontsize=9)
-    fig.colorbar(pts, ax=ax, label="delivered energy [kWh/day]", shrink=0.8)
+    fig.colorbar(pts, ax=ax, label="delivered energy, P50 [kWh/day]", shrink=0.8)
     ax.margins(0.1)
     ax.autoscale_view()
     if geo:
@@ -85,7 +84,9 @@ def bump_map(bump_locations: pd.DataFrame, roads: pd.DataFrame | None, energy_kw
         ax.set_ylabel("y [m]")
         metres_per_unit = 1.0
     _scale_bar(ax, metres_per_unit)
-    ax.set_title("Bumps coloured by delivered energy per day")
+    ax.set_title("Bumps coloured by delivered energy per day, P50")
+    place_labels(ax, bump_locations[xc].to_numpy(dtype=float), bump_locations[yc].to_numpy(dtype=float),
+                 [plain(b) for b in bump_locations["bump_id"]], marker_radius_pt=6.0, fontsize=9)
     return png_bytes(fig)
 
 

@@ -28,6 +28,8 @@ from sbeh_yield.errors import InputError
 from sbeh_yield.output.parquet import atomic_path, write_parquet
 
 MANIFEST = "sbeh-yield-reports.json"
+#: The bumps for a GIS (written where the network has a projection).
+GEOJSON = "bumps.geojson"
 JOURNAL = ".sbeh-yield-commit.json"
 STAGING_PREFIX = ".staging-"
 #: Room asked of the output folder before a run [bytes]: the reports of a day of a 24-bump
@@ -148,8 +150,22 @@ def write_reports(result, out: str | Path, *, plots: bool = True, logs: dict[str
                   quiet: bool = False) -> list[Path]:
     """Write every report of ``result`` (its :meth:`~sbeh_yield.results.Result.tables`), its plots and
     ``logs`` (``{file name: text}``) into ``out``, all together; returns the final paths."""
-    extra = (lambda folder: _plots(result, folder) + [_page(result, folder)]) if plots else None
+    def extra(folder: Path) -> list[Path]:
+        return _geojson(result, folder) + (_plots(result, folder) + [_page(result, folder)] if plots else [])
+
     return write_tables(result.tables(), out, provenance=result.provenance, extra=extra, logs=logs, quiet=quiet)
+
+
+def _geojson(result, folder: Path) -> list[Path]:
+    """``bumps.geojson`` (WGS 84) where the result has a scenario whose network has a projection."""
+    scenario = getattr(result, "scenario", None)
+    if scenario is None:
+        return []
+    from sbeh_yield.output.geojson import write_bumps
+    from sbeh_yield.results import bump_table
+
+    path = write_bumps(bump_table(result), scenario.bumps, scenario.net_file, folder / GEOJSON, result.provenance)
+    return [] if path is None else [path]
 
 
 def _page(result, folder: Path) -> Path:
@@ -238,11 +254,38 @@ def _plots(result, folder: Path) -> list[Path]:
         paths.append(plot_month_hour(first_design(month_hour), folder / "month_hour.png"))
     scenario = getattr(result, "scenario", None)
     if scenario is not None:
-        energy = sub["summary"].set_index("bump_id")["energy_delivered_wh_mean"]
-        what = "" if first == (None, None) else f" ({first[1]}, {first[0]})"
-        paths.append(pl.plot_network_map(scenario.net_file, scenario.bumps, energy, folder / "network_map.png",
-                                         title=f"{scenario.name}: delivered energy per bump [Wh/day]{what}"))
+        paths.append(_network_map(result, scenario, first, folder))
     return paths
+
+
+def _network_map(result, scenario, first: tuple, folder: Path) -> Path:
+    """``network_map.png``: the headline's delivered P50 per bump [kWh/day] (the terminal's and the
+    page's number) of the first design and day type, and what "a day" is in this run."""
+    from sbeh_yield.output import plots as pl
+    from sbeh_yield.results import bump_table
+
+    table = bump_table(result)
+    for key, value in zip(("design", "day_type"), first):
+        if key in table:
+            table = table[table[key] == value]
+    energy = table.groupby("bump_id")["energy_delivered_kwh_per_day_p50"].first()
+    what = "" if first == (None, None) else f" ({first[1]}, {first[0]})"
+    return pl.plot_network_map(scenario.net_file, scenario.bumps, energy, folder / "network_map.png",
+                               title=f"{scenario.name}: delivered energy per bump, P50{what}\n{_day_basis(result)}",
+                               what="delivered energy, P50 [kWh/day]")
+
+
+def _day_basis(result) -> str:
+    """What a day is in this result's per-day figures (one line for a figure's title)."""
+    window = getattr(result, "window", None)
+    begin, end = result.provenance.get("begin_s"), result.provenance.get("end_s")
+    hours = (float(end) - float(begin)) / 3600.0 if begin is not None and end is not None else None
+    if window is not None and len(window) and "profile" in window:
+        return (f"per day: the simulated {hours:.3g} h window expanded to a day by the hourly profile "
+                f"'{window['profile'].iloc[0]}'")
+    if hours is not None and hours < 23.999:
+        return f"per day: the simulated {hours:.3g} h scaled to 24 h"
+    return "per day: the mean of the simulated days"
 
 
 def _reference(summary) -> tuple:
@@ -255,6 +298,8 @@ def _reference(summary) -> tuple:
 def report_names(result_kind: Callable | type, plots: bool) -> list[str]:
     """File names a result kind writes (for :func:`check_out` before the work)."""
     names = [f"{n}.parquet" for n in result_kind.REPORTS] + (["sumo.log"] if hasattr(result_kind, "sumo_log") else [])
+    if "scenario" in getattr(result_kind, "__dataclass_fields__", {}):
+        names.append(GEOJSON)
     if plots:
         names += list(PLOTS)
     return names

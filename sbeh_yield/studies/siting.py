@@ -479,7 +479,9 @@ def side_by_side(chosen: pd.DataFrame, cost: pd.DataFrame, rerun: costs.SimOutpu
 
 def write_site_reports(result: SiteResult, out: str | Path) -> dict[str, Path]:
     """``site_ranking.parquet`` (chosen, side by side), ``site_candidates.parquet`` (all),
-    ``chosen_bumps.csv`` (a scenario bump file) and ``site_map.png``, written together."""
+    ``chosen_bumps.csv`` (a scenario bump file), ``site_map.png``, ``report.html`` and, where the
+    network has a projection, ``site_candidates.geojson`` (WGS 84), written together."""
+    from sbeh_yield.output.geojson import write_candidates
     from sbeh_yield.output.plots import plot_network_map
     from sbeh_yield.output.reports import write_tables
 
@@ -495,15 +497,18 @@ def write_site_reports(result: SiteResult, out: str | Path) -> dict[str, Path]:
         page, page_prov, notes = report_inputs(chosen_budgets(result), prov, scenario=result.scenario)
         notes = [f"Siting study: the page shows the {len(result.ranking)} chosen sites re-run with real bumps; "
                  "site_ranking.parquet ranks every candidate.", *notes]
+        geo = write_candidates(result.candidates, result.ranking, result.scenario.net_file,
+                               folder / "site_candidates.geojson", prov)
         return [write_bump_csv(result.ranking, folder / "chosen_bumps.csv"),
-                plot_network_map(result.scenario.net_file, result.ranking[["bump_id", "edge", "pos_m"]], energy,
-                                 folder / "site_map.png",
-                                 title=f"{result.scenario.name}: chosen sites, delivered energy with real bumps "
-                                       "[Wh/day]"),
-                render_report(page, folder / "report.html", provenance=page_prov, notes=notes)]
+                plot_network_map(result.scenario.net_file, result.ranking[["bump_id", "edge", "pos_m"]],
+                                 energy / 1000.0, folder / "site_map.png",
+                                 title=f"{result.scenario.name}: chosen sites, delivered energy with real bumps",
+                                 what="delivered energy in the re-run, scaled to a day [kWh/day]"),
+                render_report(page, folder / "report.html", provenance=page_prov, notes=notes)] + \
+            ([] if geo is None else [geo])
 
     paths = write_tables(tables, out, provenance=prov, units=units, extra=extra)
-    return dict(zip(("ranking", "candidates", "bumps", "map", "report"), paths))
+    return dict(zip(("ranking", "candidates", "bumps", "map", "report", "candidates_geojson"), paths))
 
 
 __all__ = ["site_scenario", "SiteResult", "generate_candidates", "read_candidates", "scan",
