@@ -53,7 +53,8 @@ def load_scenario(path: str | Path) -> "Scenario":
 
 
 def run(scenario_dir: str | Path, seeds: int | None = None, design: str | None = None, drive: str = "mmr",
-        begin_s: float | None = None, end_s: float | None = None, **options: Any) -> "RunResult":
+        begin_s: float | None = None, end_s: float | None = None, progress: Any = True,
+        **options: Any) -> "RunResult":
     """Run a scenario end to end: SUMO traffic, harvest of every axle, budgets, device sizing.
 
     Parameters
@@ -63,18 +64,22 @@ def run(scenario_dir: str | Path, seeds: int | None = None, design: str | None =
     design : design name or file for every bump (default: each bump's own).
     drive : ``"mmr"`` or ``"rigid"``.
     begin_s, end_s : simulated period [s] (default: the scenario's).
+    progress : True (default): a bar over the simulated time with its ETA (a widget in a notebook
+        with ipywidgets, text otherwise); False: none; or ``progress(unit, sim_time_s, crossings)``.
     **options : passed on to ``run_scenario`` (``day_types``, ``engine``, ``workers``, ``store``, ...).
 
     Returns
     -------
     RunResult
         DataFrames ``crossings, axles, hourly, daily, classes, summary, sizing, soc`` and the
-        run's ``provenance``; see :func:`sbeh_yield.batch.run.run_scenario`.
+        run's ``provenance``; see :func:`sbeh_yield.batch.run.run_scenario`. Its ``repr`` is a
+        short summary with the delivered P50 per bump; :func:`sbeh_yield.results.bump_table` is
+        the headline table the command line prints.
     """
     from sbeh_yield.batch.run import run_scenario
 
     return run_scenario(scenario_dir, seeds=seeds, design=design, drive=drive, begin_s=begin_s, end_s=end_s,
-                        **options)
+                        progress=progress, **options)
 
 
 def site(scenario_dir: str | Path, *, candidates: str | Path = "all", top: int = 5, max_speed_kmh: float = 50,

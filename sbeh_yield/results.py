@@ -15,11 +15,13 @@ from typing import ClassVar
 import pandas as pd
 
 from sbeh_yield import columns
+from sbeh_yield.reprs import Summary
 
 
-@dataclass(kw_only=True)
-class Result:
-    """Report tables (attributes named as the tables, unit-named columns) and ``provenance``."""
+@dataclass(kw_only=True, repr=False)
+class Result(Summary):
+    """Report tables (attributes named as the tables, unit-named columns) and ``provenance``; a
+    short ``repr`` and ``_repr_html_`` (:class:`sbeh_yield.reprs.Summary`) with the headline."""
 
     REPORTS: ClassVar[tuple[str, ...]] = ()
 
@@ -54,8 +56,24 @@ class Result:
         tables = {name: getattr(self, name) for name in self.REPORTS}
         return {name: df for name, df in tables.items() if len(df.columns)}
 
+    def _summary_tables(self) -> list[tuple[str, pd.DataFrame]]:
+        return list(self.tables().items())
 
-@dataclass(kw_only=True)
+    def _summary_headline(self) -> pd.DataFrame:
+        return bump_table(self)
+
+    def _summary_head(self) -> str:
+        p = self.provenance
+        what = p.get("scenario") or p.get("counts_file") or ""
+        seeds = ", ".join(map(str, self.seeds))
+        window = ""
+        if p.get("begin_s") is not None and p.get("end_s") is not None:
+            window = f", {(float(p['end_s']) - float(p['begin_s'])) / 3600.0:g} h simulated"
+        bumps = self.daily["bump_id"].nunique() if "bump_id" in self.daily else 0
+        return f"{what}, seed(s) {seeds}, drive {self.drive}, {bumps} bump(s){window}"
+
+
+@dataclass(kw_only=True, repr=False)
 class RunResult(Result):
     """A scenario run: the tables, the year, and the batch of units that made them."""
 
@@ -79,7 +97,7 @@ class RunResult(Result):
     sumo_log: str = ""
 
 
-@dataclass(kw_only=True)
+@dataclass(kw_only=True, repr=False)
 class CountsResult(Result):
     """A counts run: the same tables as :class:`RunResult` but the year, and the counts read."""
 

@@ -16,6 +16,12 @@ then the assessment's tasks per bump), started once.
 
 Workers must see the scenario folder at the same absolute path (a shared file system) and
 have the same package installed; results travel back to the caller, who writes the store.
+
+While a unit runs, its SUMO run reports its simulated time: ``progress(unit, sim_time_s,
+crossings)`` is called in the caller's process wherever the unit runs (in process directly; from
+a pool worker through a ``multiprocessing`` queue the pool is started with; from a Dask worker
+as cluster events, ``Worker.log_event`` / ``Client.subscribe_topic``), so one bar
+(:class:`sbeh_yield.progress.BatchProgress`) shows them all.
 """
 
 from __future__ import annotations
@@ -87,16 +93,25 @@ def _numba_threads_now() -> int:
     return int(numba.get_num_threads()) if numba is not None else 0
 
 
-def _init_pool_worker(threads: int) -> None:
+#: In a pool worker: the queue its units' progress goes to (set by :func:`_init_pool_worker`).
+_PROGRESS_QUEUE = None
+#: The Dask event topic of units' progress (:meth:`distributed.Client.subscribe_topic`).
+PROGRESS_TOPIC = "sbeh-yield-progress"
+
+
+def _init_pool_worker(threads: int, queue=None) -> None:
     """Pool initializer: numba threads before numba starts its pool (and after, if it already has);
     the worker exits without the interpreter's last garbage collections, as the program does
     (:func:`sbeh_yield.cli.main.command_line`: its tables are written and sent by then, and
-    ``atexit`` work still runs), so that a pool's shutdown does not wait for them."""
+    ``atexit`` work still runs), so that a pool's shutdown does not wait for them. ``queue``: where
+    the worker's units report their simulated time (:func:`_queue_reporter`)."""
     import atexit
     import gc
 
+    global _PROGRESS_QUEUE
     os.environ["NUMBA_NUM_THREADS"] = str(threads)
     _set_numba_threads(threads)
+    _PROGRESS_QUEUE = queue
     atexit.register(gc.freeze)
 
 
@@ -109,18 +124,40 @@ def _kept(unit: Unit, result: tuple, keep: Callable | None) -> tuple:
     return None, result[1]
 
 
+def _queue_reporter(unit) -> Callable | None:
+    """``progress(sim_time_s, crossings)`` of a pool worker's unit: onto the pool's queue."""
+    queue, key = _PROGRESS_QUEUE, getattr(unit, "key", None)
+    if queue is None or key is None:
+        return None
+
+    def report(sim_time_s: float, crossings: int) -> None:
+        with contextlib.suppress(Exception):  # progress only: never the unit's failure
+            queue.put_nowait((key, float(sim_time_s), int(crossings)))
+
+    return report
+
+
 def _pool_task(work: Callable, unit: Unit, keep: Callable | None = None):
     with _portable_errors():
-        return _kept(unit, execute(work, unit), keep)
+        return _kept(unit, execute(work, unit, progress=_queue_reporter(unit)), keep)
 
 
-def _dask_task(unit: Unit, work: Callable, workers_per_host: dict[str, int], keep: Callable | None = None):
-    """A Dask task: threads = this host's cores over the workers the scheduler knows on it."""
+def _dask_task(unit: Unit, work: Callable, workers_per_host: dict[str, int], keep: Callable | None = None,
+               report: bool = False):
+    """A Dask task: threads = this host's cores over the workers the scheduler knows on it; with
+    ``report``, the unit's simulated time goes to the client as events (:data:`PROGRESS_TOPIC`)."""
     from distributed import get_worker
 
-    addr = get_worker().address
+    worker = get_worker()
+    key = getattr(unit, "key", None)
+    progress = None
+    if report and key is not None:
+        def progress(sim_time_s: float, crossings: int) -> None:
+            with contextlib.suppress(Exception):
+                worker.log_event(PROGRESS_TOPIC, [key, float(sim_time_s), int(crossings)])
     with _portable_errors():
-        return _kept(unit, execute(work, unit, threads=numba_threads(workers_per_host.get(addr, cores()))), keep)
+        return _kept(unit, execute(work, unit, threads=numba_threads(workers_per_host.get(worker.address, cores())),
+                                   progress=progress), keep)
 
 
 @contextlib.contextmanager
@@ -164,7 +201,8 @@ class LocalEngine:
 
     def run(self, units: list[Unit], work: Callable, progress: Callable | None = None
             ) -> Iterator[tuple[Unit, tuple]]:
-        """Yield ``(unit, work(unit))`` as units finish (one worker: in this process, in order)."""
+        """Yield ``(unit, work(unit))`` as units finish (one worker: in this process, in order);
+        ``progress(unit, sim_time_s, crossings)`` while they run, from the workers too."""
         with self.session(len(units)) as run:
             yield from run(units, work, progress)
 
@@ -182,12 +220,15 @@ class LocalEngine:
         from concurrent.futures import ProcessPoolExecutor  # 0.03 s: only for a pool
 
         n = self.size(n_units)
-        pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"),
-                                   initializer=_init_pool_worker, initargs=(numba_threads(n),))
+        ctx = multiprocessing.get_context("spawn")
+        relay = _Relay(ctx.Queue())
+        pool = ProcessPoolExecutor(max_workers=n, mp_context=ctx, initializer=_init_pool_worker,
+                                   initargs=(numba_threads(n), relay.queue))
         try:
-            yield functools.partial(_run_on_pool, pool)
+            yield functools.partial(_run_on_pool, pool, relay)
         finally:
             pool.shutdown(wait=True, cancel_futures=True)
+            relay.close()
 
 
 class DaskEngine:
@@ -250,20 +291,63 @@ class DaskEngine:
             for w in info.values():
                 per_host[w["host"]] = per_host.get(w["host"], 0) + 1
             workers_per_host = {addr: per_host[w["host"]] for addr, w in info.items()}
-            yield functools.partial(_run_on_cluster, client, workers_per_host)
+            try:
+                yield functools.partial(_run_on_cluster, client, workers_per_host)
+            finally:
+                if getattr(client, "_sbeh_yield_progress_routes", None) is not None:
+                    with contextlib.suppress(Exception):
+                        client.unsubscribe_topic(PROGRESS_TOPIC)
+                    del client._sbeh_yield_progress_routes
 
 
 def _run_here(items: list, work: Callable, progress: Callable | None = None,
               keep: Callable | None = None) -> Iterator[tuple]:
-    """Each item in this process, in order (``progress(seed, sim_time_s, crossings)`` for units)."""
+    """Each item in this process, in order (``progress(item, sim_time_s, crossings)`` while it runs)."""
     for u in items:
-        report = None if progress is None else (lambda t, c, s=u.seed: progress(s, t, c))
+        report = None if progress is None else (lambda t, c, u=u: progress(u, t, c))
         yield u, _kept(u, execute(work, u, progress=report), keep)
 
 
-def _run_on_pool(pool, items: list, work: Callable, progress: Callable | None = None,
+class _Relay:
+    """The pool's progress queue, read by a thread here: each ``(key, sim_time_s, crossings)`` goes
+    to the ``progress(item, sim_time_s, crossings)`` of the batch that submitted the item."""
+
+    def __init__(self, queue):
+        self.queue, self.routes = queue, {}
+        self.thread = threading.Thread(target=self._drain, name="sbeh-yield-progress", daemon=True)
+        self.thread.start()
+
+    def route(self, items: list, progress: Callable | None) -> None:
+        if progress is not None:
+            self.routes.update({u.key: (u, progress) for u in items if getattr(u, "key", None)})
+
+    def _drain(self) -> None:
+        while True:
+            try:
+                msg = self.queue.get()
+            except (EOFError, OSError):  # pragma: no cover - the queue closed under us
+                return
+            if msg is None:
+                return
+            key, sim_time_s, crossings = msg
+            item, progress = self.routes.get(key, (None, None))
+            if progress is not None:
+                with contextlib.suppress(Exception):  # progress only
+                    progress(item, sim_time_s, crossings)
+
+    def close(self) -> None:
+        with contextlib.suppress(Exception):
+            self.queue.put(None)
+            self.thread.join(timeout=5)
+            self.queue.close()
+            self.queue.join_thread()
+
+
+def _run_on_pool(pool, relay: _Relay, items: list, work: Callable, progress: Callable | None = None,
                  keep: Callable | None = None) -> Iterator[tuple]:
-    """Submit every item to ``pool`` now; an iterator of ``(item, result)`` as they finish."""
+    """Submit every item to ``pool`` now; an iterator of ``(item, result)`` as they finish
+    (``progress(item, sim_time_s, crossings)`` while they run)."""
+    relay.route(items, progress)
     futures = {pool.submit(_pool_task, work, u, keep): u for u in items}
     return _pool_results(futures)
 
@@ -281,10 +365,33 @@ def _pool_results(futures: dict) -> Iterator[tuple]:
 
 def _run_on_cluster(client, workers_per_host: dict, items: list, work: Callable,
                     progress: Callable | None = None, keep: Callable | None = None) -> Iterator[tuple]:
-    """Submit every item to the cluster now; an iterator of ``(item, result)`` as they finish."""
+    """Submit every item to the cluster now; an iterator of ``(item, result)`` as they finish
+    (``progress(item, sim_time_s, crossings)`` from the workers' events while they run)."""
+    report = progress is not None
+    if report:
+        _subscribe(client, items, progress)
     futures = client.map(_dask_task, items, work=work, workers_per_host=workers_per_host, keep=keep,
-                         pure=False) if items else []
+                         report=report, pure=False) if items else []
     return _cluster_results(client, futures, {f.key: u for f, u in zip(futures, items)})
+
+
+def _subscribe(client, items: list, progress: Callable) -> None:
+    """Route the cluster's progress events of ``items`` to ``progress`` (on the client's thread);
+    one handler per client, its routes added batch by batch."""
+    routes = getattr(client, "_sbeh_yield_progress_routes", None)
+    if routes is None:
+        routes = {}
+
+        def handler(event) -> None:
+            with contextlib.suppress(Exception):  # progress only
+                key, sim_time_s, crossings = event[1]
+                item, callback = routes.get(key, (None, None))
+                if callback is not None:
+                    callback(item, sim_time_s, crossings)
+
+        client.subscribe_topic(PROGRESS_TOPIC, handler)
+        client._sbeh_yield_progress_routes = routes
+    routes.update({u.key: (u, progress) for u in items if getattr(u, "key", None)})
 
 
 def _cluster_results(client, futures: list, by_key: dict) -> Iterator[tuple]:

@@ -42,6 +42,7 @@ from sbeh_yield.inputs.scenario import Scenario, load_scenario
 from sbeh_yield.inputs.validate import check_period, check_seed_count
 from sbeh_yield.output.parquet import share_mode, write_parquet
 from sbeh_yield.results import RunResult
+from sbeh_yield.progress import BatchProgress, log, step
 from sbeh_yield.software import versions
 
 #: The traffic tables a unit keeps in the store before its harvest.
@@ -214,7 +215,7 @@ def combine_part(store: UnitStore, units: Sequence, part: str) -> pd.DataFrame:
 
 def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = None,
                  design: str | Sequence[str] | None = None, drive: str = "mmr",
-                 progress: Callable[[int, float, int], None] | None = None,
+                 progress: bool | Callable[[object, float, int], None] | None = None,
                  begin_s: float | None = None, end_s: float | None = None,
                  day_types: str | Sequence[str] | None = None, engine="local",
                  workers: int | None = None, scheduler=None, store: str | Path | None = None,
@@ -227,7 +228,10 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
     seeds : number of seeds to run (default: all the scenario lists).
     design : design name or path for every bump, or several (one batch each); default: each bump's own.
     drive : ``"mmr"`` or ``"rigid"``.
-    progress : ``progress(seed, sim_time_s, crossings_so_far)`` during SUMO runs in this process.
+    progress : True: a progress bar over the batch's simulated time with its ETA
+        (:class:`sbeh_yield.progress.BatchProgress`, tqdm: a widget in a notebook, text on stderr);
+        a callable: ``progress(unit, sim_time_s, crossings_so_far)`` while each unit's SUMO runs,
+        wherever it runs (this process, pool or Dask workers); None or False: nothing.
     begin_s, end_s : override the simulated period [s].
     day_types : day type names (a list or ``"a,b"``), ``"all"``, or None for the scenario's first.
     engine : ``"local"`` (process pool; one unit runs in this process), ``"dask"``, or an engine object.
@@ -241,21 +245,25 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
     if seeds is not None:
         check_seed_count(seeds)  # before anything is read or made
     runner = eng.make_engine(engine, workers=workers, scheduler=scheduler)
-    scenario = scenario_dir if isinstance(scenario_dir, Scenario) else load_scenario(scenario_dir)
-    seed_list = choose_seeds(scenario, seeds)
-    all_types = scenario.day_types
-    chosen = daytypes.select(all_types, day_types)
-    choices = _design_choices(design)
-    sets = {c: bump_designs(scenario.bumps, c, scenario.designs) for c in choices}
-    begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
-                              scenario.end_s if end_s is None else end_s)
-    units = plan_units(scenario, chosen, seed_list, choices, drive, begin, end)
+    with step("scenario loaded and checked"):
+        scenario = scenario_dir if isinstance(scenario_dir, Scenario) else load_scenario(scenario_dir)
+        seed_list = choose_seeds(scenario, seeds)
+        all_types = scenario.day_types
+        chosen = daytypes.select(all_types, day_types)
+        choices = _design_choices(design)
+        sets = {c: bump_designs(scenario.bumps, c, scenario.designs) for c in choices}
+        begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
+                                  scenario.end_s if end_s is None else end_s)
+    with step("units planned"):
+        units = plan_units(scenario, chosen, seed_list, choices, drive, begin, end)
     with tempfile.TemporaryDirectory(prefix="sbeh-store-") as tmp:
         st = UnitStore(store if store is not None else tmp)
         st.clean()
         todo = pending(units, st)
         todo_keys = {u.key for u in todo}
         reused = [u.key for u in units if u.key not in todo_keys]
+        log.info("%d unit(s): %d to run on the %s engine, %d found in %s", len(units), len(todo),
+                 getattr(runner, "name", type(runner).__name__), len(reused), st.root)
         done = 0
         if on_unit is not None:
             for u in units:
@@ -266,22 +274,31 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
                                  fork=fork_sumo(runner, len(todo), end - begin))
         keep = functools.partial(_keep_unit, store=str(st.root.resolve()), scenario=scenario,
                                  engine=getattr(runner, "name", type(runner).__name__), code=code_digest())
+        bar = BatchProgress(todo, total_units=len(units)) if progress is True else None
+        report = bar if progress is True else (progress or None)
         with _session(runner, len(todo)) as run_on:  # the units, then the assessment's tasks
             # where the workers see the store, each writes its units' partitions (the tables
             # need not travel, nor this process write them while the workers run)
-            for unit, (frames, stats) in run_on(todo, work, progress,
-                                                keep if getattr(runner, "shares_files", False) else None):
-                if frames is not None:
-                    keep(unit, frames, stats)
-                done += 1
-                if on_unit is not None:
-                    on_unit(done, len(units), unit, stats)
-            read = {p: combine_part(st, units, p) for p in ("axles", "daily")}
-            sensitivity = _submit_sensitivity(run_on, _task_workers(runner, len(todo)), read["axles"],
-                                              read["daily"], scenario, sets, drive)
-            tables = combine(st, units, all_types, read)  # while the workers re-harvest
-            stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
-            assessed, notes = _assess(sensitivity, tables, scenario, sets, chosen, begin, end, drive)
+            with step(f"{len(todo)} unit(s) run"), (bar or contextlib.nullcontext()):
+                for unit, (frames, stats) in run_on(todo, work, report,
+                                                    keep if getattr(runner, "shares_files", False) else None):
+                    if frames is not None:
+                        keep(unit, frames, stats)
+                    done += 1
+                    if bar is not None:
+                        bar.unit_done(unit, stats)
+                    log.info("unit %s done: %s crossings in %.1f s", unit.label(), f"{stats.get('crossings', 0):,}",
+                             stats.get("wall_s", float("nan")))
+                    if on_unit is not None:
+                        on_unit(done, len(units), unit, stats)
+            with step("tables combined from the store"):
+                read = {p: combine_part(st, units, p) for p in ("axles", "daily")}
+                sensitivity = _submit_sensitivity(run_on, _task_workers(runner, len(todo)), read["axles"],
+                                                  read["daily"], scenario, sets, drive)
+                tables = combine(st, units, all_types, read)  # while the workers re-harvest
+                stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
+            with step("assessment (window, exceedance, uncertainty, seasons, lifetime, losses)"):
+                assessed, notes = _assess(sensitivity, tables, scenario, sets, chosen, begin, end, drive)
     tables.update(assessed)
     first = sets[choices[0]]
     provenance = {

@@ -2,7 +2,9 @@
 
 Each subcommand is a module of this package with ``register(sub)`` (its parser) and
 ``run(args)``; :data:`COMMANDS` lists them. Every command takes ``-q/--quiet`` (no progress or
-notes on stderr) and ``-v/--verbose`` (the steps of the work logged on stderr). Library code
+notes on stderr, no warnings) and ``-v/--verbose`` (the steps of the work logged on stderr, each
+with its time). Python's warnings (:class:`sbeh_yield.bounds.PlausibilityWarning`) go through
+:mod:`logging`, one line each. Library code
 names Python parameters in its errors (``drive``); :data:`FLAGS` shows them as the flags a user
 typed (``--drive``).
 """
@@ -10,6 +12,7 @@ typed (``--drive``).
 from __future__ import annotations
 
 import argparse
+import contextlib
 import gc
 import importlib
 import logging
@@ -59,15 +62,74 @@ def _terminate(signum, frame):  # pragma: no cover - exercised by the fault test
     raise KeyboardInterrupt
 
 
+class _Log(logging.Handler):
+    """The command's log on stderr, one line a record, above a progress bar if one is drawn
+    (``tqdm.write``), each line with the seconds since the command started."""
+
+    def __init__(self, start: float):
+        super().__init__()
+        self.start = start
+
+    def emit(self, record: logging.LogRecord) -> None:
+        try:
+            text = " ".join(record.getMessage().split())  # one line, whatever the message holds
+            kind = "" if record.levelno == logging.INFO else f"{record.levelname.lower()}: "
+            if record.name == "py.warnings":
+                kind = ""  # the warning's category names it
+            line = f"sbeh-yield [{record.created - self.start:6.1f} s] {kind}{text}"
+            if "tqdm" in sys.modules:
+                from tqdm import tqdm
+
+                tqdm.write(line, file=sys.stderr)
+            else:
+                print(line, file=sys.stderr, flush=True)
+        except Exception:  # pragma: no cover - logging must not fail the command
+            self.handleError(record)
+
+
+def _one_line_warning(message, category, filename, lineno, line=None) -> str:
+    """A warning as one line: its category and text (not Python's file:line and source line)."""
+    return f"{category.__name__}: {message}"
+
+
+@contextlib.contextmanager
+def _logging(verbose: int, quiet: bool):
+    """The command's logging: steps at INFO with ``-v`` (DEBUG with ``-vv``), Python's warnings
+    through logging (``logging.captureWarnings``) one line each, and none of them with ``-q``;
+    undone afterwards (tests and notebooks call :func:`main` many times)."""
+    import time
+    import warnings
+
+    handler = _Log(time.time())
+    level = logging.DEBUG if verbose > 1 else logging.INFO if verbose else logging.WARNING
+    loggers = {name: logging.getLogger(name) for name in ("sbeh_yield", "py.warnings")}
+    saved = {name: (lg.level, lg.propagate) for name, lg in loggers.items()}
+    for name, lg in loggers.items():
+        lg.addHandler(handler)
+        lg.propagate = False
+        lg.setLevel(logging.ERROR if quiet else level if name == "sbeh_yield" else logging.WARNING)
+    formatwarning = warnings.formatwarning
+    warnings.formatwarning = _one_line_warning
+    logging.captureWarnings(True)
+    try:
+        yield
+    finally:
+        logging.captureWarnings(False)
+        warnings.formatwarning = formatwarning
+        for name, lg in loggers.items():
+            lg.removeHandler(handler)
+            lg.setLevel(saved[name][0])
+            lg.propagate = saved[name][1]
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
-    logging.basicConfig(level=logging.DEBUG if args.verbose > 1 else logging.INFO if args.verbose else logging.WARNING,
-                        format="sbeh-yield: %(message)s", stream=sys.stderr)
     in_main = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGTERM, _terminate) if in_main else None  # pools, temp folders released
     try:
-        return int(args.func(args) or 0)
+        with _logging(args.verbose, args.quiet):
+            return int(args.func(args) or 0)
     except InputError as err:
         print(f"sbeh-yield: error: {_as_flags(err)}", file=sys.stderr)
         return 2

@@ -41,34 +41,18 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
-class Progress:
-    """Simulated time and crossings on stderr, at most every half second."""
+def unit_line(quiet: bool):
+    """``on_unit(done, total, unit, stats)``: one line per finished unit (or found in the store), above the bar."""
+    from sbeh_yield.progress import write
 
-    def __init__(self, quiet: bool):
-        self.quiet, self.last = quiet, 0.0
-        self.tty = sys.stderr.isatty()
-
-    def __call__(self, seed: int, sim_s: float, crossings: int) -> None:
-        now = time.monotonic()
-        if self.quiet or now - self.last < (0.5 if self.tty else 5.0):
-            return
-        self.last = now
-        h, rem = divmod(int(sim_s), 3600)
-        text = f"seed {seed}: simulated {h:02d}:{rem // 60:02d}, {crossings:,} crossings"
-        print(f"\r{text}" if self.tty else text, end="" if self.tty else "\n", file=sys.stderr, flush=True)
-
-    def unit(self, done: int, total: int, unit, stats: dict | None) -> None:
-        """One line per finished unit (or found in the store)."""
-        if self.quiet:
+    def on_unit(done: int, total: int, unit, stats: dict | None) -> None:
+        if quiet:
             return
         what = "found in the store" if stats is None else (
             f"{stats['crossings']:,} crossings in {stats['wall_s']:.1f} s (pid {stats['pid']})")
-        print(f"\r[{done}/{total}] {unit.label()}: {what}".ljust(70 if self.tty else 0), file=sys.stderr, flush=True)
-        self.last = 0.0
+        write(f"[{done}/{total}] {unit.label()}: {what}")
 
-    def done(self, text: str) -> None:
-        if not self.quiet:
-            print(f"\r{text}".ljust(70) if self.tty else text, file=sys.stderr, flush=True)
+    return on_unit
 
 
 def print_bump_table(table) -> None:
@@ -118,27 +102,28 @@ def print_year_table(result) -> None:
 def run(args) -> int:
     from sbeh_yield.batch.run import run_scenario
     from sbeh_yield.output.reports import check_out, report_names, write_reports
+    from sbeh_yield.progress import step
     from sbeh_yield.results import RunResult, bump_table, bump_table_json
 
-    progress = Progress(args.quiet)
     t0 = time.perf_counter()
     if args.scheduler and args.engine != "dask":
         raise InputError("a scheduler address needs --engine dask", field="--scheduler")
     store = Path(args.store) if args.store else Path(args.out) / "units"
     check_out(args.out, report_names(RunResult, not args.no_plots), store=store)
     result = run_scenario(args.scenario, seeds=args.seeds, design=args.design, drive=args.drive,
-                          progress=progress, begin_s=args.begin_s, end_s=args.end_s,
+                          progress=not args.quiet, begin_s=args.begin_s, end_s=args.end_s,
                           day_types=args.day_types, engine=args.engine, workers=args.workers,
-                          scheduler=args.scheduler, store=store, on_unit=progress.unit)
-    progress.done(f"{len(result.units)} unit(s) ({len(result.ran)} run, {len(result.reused)} found in {store}): "
-                  f"{len(result.crossings):,} crossings, {len(result.axles):,} axles in "
-                  f"{time.perf_counter() - t0:.1f} s")
+                          scheduler=args.scheduler, store=store, on_unit=unit_line(args.quiet))
+    done = (f"{len(result.units)} unit(s) ({len(result.ran)} run, {len(result.reused)} found in {store}): "
+            f"{len(result.crossings):,} crossings, {len(result.axles):,} axles in {time.perf_counter() - t0:.1f} s")
     if not args.quiet:
+        print(done, file=sys.stderr)
         from sbeh_yield.batch.accounting import summary_line
 
         print(summary_line(result.provenance["traffic"]), file=sys.stderr)
-    paths = write_reports(result, args.out, plots=not args.no_plots, quiet=args.quiet,
-                          logs={"sumo.log": result.sumo_log})
+    with step("reports written"):
+        paths = write_reports(result, args.out, plots=not args.no_plots, quiet=args.quiet,
+                              logs={"sumo.log": result.sumo_log})
     if args.json:
         print(bump_table_json(bump_table(result)))
         return 0

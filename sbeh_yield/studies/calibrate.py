@@ -61,6 +61,7 @@ from sbeh_yield.inputs.design import Design, design_path, load_design
 from sbeh_yield.inputs.measured_trace import (ALIASES, SIGNAL_UNITS, TIME_COLUMN, model_signals, noise_allowance,
                                              validate_trace)
 from sbeh_yield.inputs.tomlio import load_toml
+from sbeh_yield.reprs import Summary
 
 ARRIVAL = "arrival_time_s"
 CONFIDENCE = 0.95
@@ -159,9 +160,9 @@ PARAMETERS: dict[str, FitParameter] = {p.name: p for p in (
 )}
 
 
-@dataclass
-class Calibration:
-    """The result of :func:`calibrate`.
+@dataclass(repr=False)
+class Calibration(Summary):
+    """The result of :func:`calibrate` (a short ``repr``: :class:`sbeh_yield.reprs.Summary`).
 
     Attributes
     ----------
@@ -198,6 +199,11 @@ class Calibration:
     warnings: list[str]
     starts: pd.DataFrame
     cost: float
+
+    def _summary_head(self) -> str:
+        fitted = ", ".join(f"{p} {v:.4g}" for p, v in zip(self.fit["parameter"], self.fit["value"]))
+        return f"design {getattr(self.design, 'name', '')}, cost {self.cost:.4g}; {fitted}" + (
+            f"; {len(self.warnings)} warning(s)" if self.warnings else "")
     evaluations: int
 
 

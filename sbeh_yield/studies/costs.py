@@ -44,6 +44,7 @@ from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.validate import check_period, check_seed
 from sbeh_yield.paths import data_dir
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
+from sbeh_yield.reprs import Summary
 
 #: Preload [N] that makes a harvester a fixed bump: no tire lifts the cover off its upper stop.
 FIXED_PRELOAD_N = 1e12
@@ -318,8 +319,8 @@ def cost_table(base: SimOutput, bumped: SimOutput, bumps: pd.DataFrame, designs:
     return t[cols]
 
 
-@dataclass
-class CostResult:
+@dataclass(repr=False)
+class CostResult(Summary):
     """Per-bump costs, the unattributed remainder, and both runs' trips."""
 
     costs: pd.DataFrame
@@ -327,6 +328,10 @@ class CostResult:
     base: SimOutput
     bumped: SimOutput
     provenance: dict = field(default_factory=dict)
+
+    def _summary_head(self) -> str:
+        return (f"{self.provenance.get('scenario', '')}, {len(self.costs)} bump(s), trips "
+                f"{len(self.base.trips):,} without and {len(self.bumped.trips):,} with the bumps")
 
 
 def bump_costs(scenario_dir, *, seed: int | None = None, begin_s: float | None = None,

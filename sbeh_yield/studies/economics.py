@@ -56,6 +56,7 @@ import pandas as pd
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
 from sbeh_yield.paths import data_dir
+from sbeh_yield.reprs import Summary
 
 #: The numbers of each table of ``costs.toml``: key -> (minimum, maximum, lower bound open).
 #: The limits are hard (what is physically or financially meaningful); the plausible ranges are
@@ -580,9 +581,10 @@ def cost_inputs(costs: Costs) -> pd.DataFrame:
                           "source": costs.sources.get(k, "")} for k, v in costs.values.items()])
 
 
-@dataclass
-class Assessment:
-    """The economics tables of one run (all DataFrames; money in ``currency``)."""
+@dataclass(repr=False)
+class Assessment(Summary):
+    """The economics tables of one run (all DataFrames; money in ``currency``; a short ``repr``)."""
+
 
     currency: str
     bumps: pd.DataFrame
@@ -591,6 +593,10 @@ class Assessment:
     inputs: pd.DataFrame
     irradiation: pd.DataFrame | None
     notes: list[str] = field(default_factory=list)
+
+    def _summary_head(self) -> str:
+        devices = self.devices["device"].nunique() if "device" in self.devices else 0
+        return f"cost of energy of {len(self.bumps)} bump(s) and {devices} device(s), in {self.currency}"
 
     def tables(self) -> dict[str, pd.DataFrame]:
         """The tables under the names :func:`sbeh_yield.output.html.render_report` reads."""

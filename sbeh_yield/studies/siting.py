@@ -50,6 +50,8 @@ from sbeh_yield.studies import costs
 from sbeh_yield.traffic import netprep
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.validate import check_candidate_count
+from sbeh_yield.headline import num
+from sbeh_yield.reprs import Summary
 
 #: Crossing speed / set crossing speed measured on real bumps in SUMO 1.28: at a 10 km/h split
 #: (2.78 m/s) vehicles crossed at mean 2.25 m/s, p5 1.45, p95 2.93 (docs: DESIGN.md section 2).
@@ -335,8 +337,8 @@ def rank(est: pd.DataFrame, net, *, top: int = 5, max_speed_kmh: float = 50.0,
 
 # --- the whole study -------------------------------------------------------------------------
 
-@dataclass
-class SiteResult:
+@dataclass(repr=False)
+class SiteResult(Summary):
     """A siting study. ``candidates``: every candidate with estimate, eligibility and rank;
     ``ranking``: the chosen bumps, estimate and re-run side by side with costs and comfort."""
 
@@ -347,6 +349,16 @@ class SiteResult:
     scan: costs.SimOutput
     rerun: costs.SimOutput
     provenance: dict = field(default_factory=dict)
+
+    def _summary_head(self) -> str:
+        p = self.provenance
+        best = ", ".join(f"{b} {num(v / 1000.0)}" for b, v in zip(self.ranking["bump_id"],
+                                                                    self.ranking["rerun_energy_delivered_wh_per_day"]))
+        return (f"{p.get('scenario', '')}, {len(self.candidates):,} candidates, {len(self.ranking)} chosen "
+                f"(delivered in the re-run, scaled to a day [kWh/day]: {best})")
+
+    def _summary_tables(self) -> list[tuple[str, pd.DataFrame]]:
+        return [("candidates", self.candidates), ("ranking", self.ranking), ("chosen_bumps", self.chosen_bumps)]
 
 
 def chosen_budgets(result: SiteResult) -> dict[str, pd.DataFrame]:
