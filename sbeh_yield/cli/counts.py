@@ -30,12 +30,15 @@ def run(args) -> int:
     from sbeh_yield.batch.counts import harvest_counts
     from sbeh_yield.cli.run import print_bump_table
     from sbeh_yield.output.reports import check_out, report_names, write_reports
+    from sbeh_yield.progress import step
     from sbeh_yield.results import CountsResult, bump_table, bump_table_json
 
     check_out(args.out, report_names(CountsResult, not args.no_plots))
-    result = harvest_counts(args.file, seed=args.seed, design=args.design, drive=args.drive,
-                            crossing_speed_kmh=args.crossing_speed_kmh)
-    paths = write_reports(result, args.out, plots=not args.no_plots, quiet=args.quiet)
+    with step("counts read, crossings drawn and harvested, budgets, sizing and assessment"):
+        result = harvest_counts(args.file, seed=args.seed, design=args.design, drive=args.drive,
+                                crossing_speed_kmh=args.crossing_speed_kmh)
+    with step("reports written"):
+        paths = write_reports(result, args.out, plots=not args.no_plots, quiet=args.quiet)
     if args.json:
         print(bump_table_json(bump_table(result)))
         return 0
