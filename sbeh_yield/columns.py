@@ -435,23 +435,6 @@ TABLES: dict[str, Table] = {t.name: t for t in (
            "cover_stored_change_wh", "winding_loss_wh", "clipped_energy_wh", "power_electronics_loss_wh", "battery_spilled_wh",
            "battery_charge_loss_wh", "battery_self_discharge_wh", "battery_discharge_loss_wh",
            "battery_stored_change_wh", "used_wh", "unserved_load_wh", "residual_wh")),
-    Table("headline", "one bump (per design and day type where several): what the terminal, --json and "
-                      "report.html show",
-          ("design", "day_type", "bump_id", "energy_delivered_kwh_per_day_p50", "energy_delivered_kwh_per_day_p90",
-           "energy_delivered_kwh_per_day_mean", "vehicles_per_day", "generator_energy_kwh_per_day",
-           "clipped_energy_kwh_per_day", "clipped_share", "energy_delivered_kwh_in_window", "devices_run",
-           "devices_need_battery_wh", "delivered_share_by_class", "basis"),
-          overrides=(("vehicles_per_day", "1/d", "vehicles a day, mean (a window: expanded by its profile)"),)),
-    Table("bumps_geojson", "one bump: the properties of its Point feature in bumps.geojson (WGS 84)",
-          ("bump_id", "design", "day_type", "edge", "pos_m", "x_m", "y_m", "lon_deg", "lat_deg",
-           "energy_delivered_kwh_per_day_p50", "energy_delivered_kwh_per_day_p90", "energy_delivered_kwh_per_day_mean",
-           "vehicles_per_day", "generator_energy_kwh_per_day", "devices_run", "devices_need_battery_wh"),
-          overrides=(("x_m", "m", "network x coordinate of the bump"), ("y_m", "m", "network y coordinate of the bump"),
-                     ("edge", None, "SUMO edge id of the bump (opaque string)"))),
-    Table("site_candidates_geojson", "one candidate site: the properties of its Point feature in "
-                                     "site_candidates.geojson (WGS 84)",
-          ("rank", "bump_id", "edge", "pos_m", "x_m", "y_m", "lon_deg", "lat_deg", "eligible", "reason",
-           "est_vehicles_per_day", "est_energy_delivered_wh_per_day", "score", "rerun_energy_delivered_wh_per_day")),
     Table("bump_costs", "what one bump costs the traffic in the period",
           ("bump_id", "period_s", "vehicles", "time_loss_s", "time_loss_per_vehicle_s", "extra_fuel_kg",
            "extra_fuel_energy_kwh", "extra_electricity_wh", "extra_energy_kwh", "extra_energy_per_vehicle_wh",
@@ -491,6 +474,29 @@ TABLES: dict[str, Table] = {t.name: t for t in (
            "load_power_w", "current_a", "voltage_v")),
 )}
 
+#: Tables that are not Parquet reports: the headline the terminal, ``--json`` and report.html
+#: show (:mod:`sbeh_yield.headline`) and the properties of the GeoJSON files
+#: (:mod:`sbeh_yield.output.geojson`); documented in docs/outputs.md, not in the README's report tables.
+VIEWS: dict[str, Table] = {t.name: t for t in (
+    Table("headline", "one bump (per design and day type where several): what the terminal, --json and "
+                      "report.html show",
+          ("design", "day_type", "bump_id", "energy_delivered_kwh_per_day_p50", "energy_delivered_kwh_per_day_p90",
+           "energy_delivered_kwh_per_day_mean", "vehicles_per_day", "generator_energy_kwh_per_day",
+           "clipped_energy_kwh_per_day", "clipped_share", "energy_delivered_kwh_in_window", "devices_run",
+           "devices_need_battery_wh", "delivered_share_by_class", "basis"),
+          overrides=(("vehicles_per_day", "1/d", "vehicles a day, mean (a window: expanded by its profile)"),)),
+    Table("bumps_geojson", "one bump: the properties of its Point feature in bumps.geojson (WGS 84)",
+          ("bump_id", "design", "day_type", "edge", "pos_m", "x_m", "y_m", "lon_deg", "lat_deg",
+           "energy_delivered_kwh_per_day_p50", "energy_delivered_kwh_per_day_p90", "energy_delivered_kwh_per_day_mean",
+           "vehicles_per_day", "generator_energy_kwh_per_day", "devices_run", "devices_need_battery_wh"),
+          overrides=(("x_m", "m", "network x coordinate of the bump"), ("y_m", "m", "network y coordinate of the bump"),
+                     ("edge", None, "SUMO edge id of the bump (opaque string)"))),
+    Table("site_candidates_geojson", "one candidate site: the properties of its Point feature in "
+                                     "site_candidates.geojson (WGS 84)",
+          ("rank", "bump_id", "edge", "pos_m", "x_m", "y_m", "lon_deg", "lat_deg", "eligible", "reason",
+           "est_vehicles_per_day", "est_energy_delivered_wh_per_day", "score", "rerun_energy_delivered_wh_per_day")),
+)}
+
 #: The reports of ``sbeh-yield run`` in the order they are written.
 ASSESSMENT_REPORTS = ("window", "exceedance", "uncertainty", "sensitivity", "month_hour", "lifetime", "losses")
 RUN_REPORTS = ("crossings", "axles", "hourly", "daily", "classes", "summary", "sizing", "soc", "annual",
@@ -500,15 +506,16 @@ COUNTS_REPORTS = ("crossings", "axles", "hourly", "daily", "classes", "summary",
 
 
 def table(name: str) -> Table:
+    """A report table (:data:`TABLES`) or a view (:data:`VIEWS`) by name."""
     try:
-        return TABLES[name]
+        return TABLES[name] if name in TABLES else VIEWS[name]
     except KeyError:
-        raise KeyError(f"no table {name!r} in the column registry (known: {', '.join(TABLES)})") from None
+        raise KeyError(f"no table {name!r} in the column registry (known: {', '.join([*TABLES, *VIEWS])})") from None
 
 
 def units_of(columns: Iterable[str], table_name: str | None = None) -> dict[str, str]:
     """``{column: unit}`` of the registered columns among ``columns`` that have a unit."""
-    t = TABLES.get(table_name) if table_name else None
+    t = (TABLES.get(table_name) or VIEWS.get(table_name)) if table_name else None
     out = {}
     for name in map(str, columns):
         if name in VARIABLES:
@@ -542,7 +549,7 @@ def markdown(names: Iterable[str] = TABLES) -> str:
     """The report tables as Markdown: per table one collapsible block of column | unit | meaning."""
     blocks = []
     for name in names:
-        t = TABLES[name]
+        t = table(name)
         lines = [f"<details><summary><code>{name}</code>: {t.row}</summary>", "",
                  "| column | type | unit | meaning |", "|---|---|---|---|"]
         for c in t.columns:
@@ -580,7 +587,7 @@ def _main(argv: list[str] | None = None) -> int:
     return 0
 
 
-__all__ = ["Column", "Table", "VARIABLES", "TABLES", "RUN_REPORTS", "COUNTS_REPORTS", "table", "units_of",
+__all__ = ["Column", "Table", "VARIABLES", "TABLES", "VIEWS", "RUN_REPORTS", "COUNTS_REPORTS", "table", "units_of",
            "unregistered", "require", "markdown", "update_readme"]
 
 if __name__ == "__main__":

@@ -163,3 +163,12 @@ def test_network_map_says_what_it_plots(tmp_path):
     sc = load_scenario(CAMPUS)
     fig = network_map(sc.net_file, sc.bumps, pd.Series({"b1": 0.05}), title="campus: delivered energy, P50")
     assert fig.axes[1].get_ylabel() == "delivered energy, P50 [kWh/day]"  # the colour bar
+
+
+def test_the_views_list_only_registered_columns_once():
+    from sbeh_yield import columns
+    from sbeh_yield.headline import LABELS
+
+    for t in columns.VIEWS.values():
+        assert len(set(t.columns)) == len(t.columns) and set(t.columns) <= set(columns.VARIABLES), t.name
+    assert set(LABELS) <= set(columns.table("headline").columns)

@@ -108,11 +108,19 @@ def _init_pool_worker(threads: int, queue=None) -> None:
     import atexit
     import gc
 
+    import warnings
+
     global _PROGRESS_QUEUE
     os.environ["NUMBA_NUM_THREADS"] = str(threads)
     _set_numba_threads(threads)
     _PROGRESS_QUEUE = queue
+    warnings.formatwarning = _worker_warning  # one line each, as the command's own
     atexit.register(gc.freeze)
+
+
+def _worker_warning(message, category, filename, lineno, line=None) -> str:
+    """A warning in a pool worker as one line (Python's format adds the file and the source line)."""
+    return f"sbeh-yield (worker {os.getpid()}): {category.__name__}: {' '.join(str(message).split())}\n"
 
 
 def _kept(unit: Unit, result: tuple, keep: Callable | None) -> tuple:

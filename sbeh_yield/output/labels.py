@@ -23,6 +23,11 @@ PAD_PT = 1.5
 BOX_PAD = 0.15
 
 
+def plain(text) -> str:
+    """``text`` as matplotlib draws it literally (``$`` escaped, no mathtext)."""
+    return str(text).replace("$", r"\$")
+
+
 def _box(cx: float, cy: float, dx: float, dy: float, w: float, h: float) -> tuple[float, float, float, float]:
     """The label box (x0, y0, x1, y1) for an offset (dx, dy) from (cx, cy): the box's corner or
     side nearest the point sits at the offset."""
@@ -97,4 +102,4 @@ def place_labels(ax, xs: Sequence[float], ys: Sequence[float], labels: Sequence[
     return artists
 
 
-__all__ = ["place_labels"]
+__all__ = ["place_labels", "plain"]

@@ -183,8 +183,7 @@ def network_map(net_file: str | Path, bumps: pd.DataFrame, energy_kwh_per_day: p
     from matplotlib.collections import LineCollection
     from sumolib.geomhelper import positionAtShapeOffset
 
-    from sbeh_yield.output.labels import place_labels
-    from sbeh_yield.output.report_figures import plain
+    from sbeh_yield.output.labels import place_labels, plain
 
     _need(bumps, ["bump_id", "edge", "pos_m"], "bumps")
     net = sumolib.net.readNet(str(net_file))
