@@ -15,13 +15,15 @@ from typing import ClassVar
 import pandas as pd
 
 from sbeh_yield import columns
-from sbeh_yield.reprs import Summary
+from sbeh_yield.output.headline import headline, records
+from sbeh_yield.output.report_inputs import result_tables
+from sbeh_yield.output.reprs import Summary
 
 
 @dataclass(kw_only=True, repr=False)
 class Result(Summary):
     """Report tables (attributes named as the tables, unit-named columns) and ``provenance``; a
-    short ``repr`` and ``_repr_html_`` (:class:`sbeh_yield.reprs.Summary`) with the headline."""
+    short ``repr`` and ``_repr_html_`` (:class:`sbeh_yield.output.reprs.Summary`) with the headline."""
 
     REPORTS: ClassVar[tuple[str, ...]] = ()
 
@@ -109,12 +111,9 @@ class CountsResult(Result):
 
 
 def bump_table(result: Result) -> pd.DataFrame:
-    """The per-bump headline of a result (:func:`sbeh_yield.headline.headline` of its report
+    """The per-bump headline of a result (:func:`sbeh_yield.output.headline.headline` of its report
     tables as the page reads them), the table ``run`` and ``counts`` print and ``--json`` gives:
     the same numbers as ``report.html``."""
-    from sbeh_yield.headline import headline
-    from sbeh_yield.output.report_inputs import result_tables
-
     return headline(result_tables(result))
 
 
@@ -122,8 +121,6 @@ def bump_table_json(table: pd.DataFrame) -> str:
     """The per-bump table as a JSON array of objects (``--json``): numbers rounded to what the model
     resolves, device lists as arrays, shares and batteries as objects."""
     import json
-
-    from sbeh_yield.headline import records
 
     return json.dumps(records(table), ensure_ascii=False, allow_nan=False)
 

@@ -57,7 +57,7 @@ def test_counts_json_is_the_bump_table_alone(tmp_path, capsys):
                  "--json", "-q"]) == 0
     rows = json.loads(capsys.readouterr().out)
     assert [r["bump_id"] for r in rows] == ["b1"] and rows[0]["energy_delivered_kwh_per_day_p50"] > 0
-    # the headline's names (sbeh_yield.headline): delivered P50/P90 first, generator energy named as such
+    # the headline's names (sbeh_yield.output.headline): delivered P50/P90 first, generator energy named as such
     keys = list(rows[0])
     assert keys[1:3] == ["energy_delivered_kwh_per_day_p50", "energy_delivered_kwh_per_day_p90"]
     assert {"vehicles_per_day", "generator_energy_kwh_per_day", "delivered_share_by_class", "devices_run"} <= set(keys)

@@ -61,7 +61,7 @@ def test_bumps_geojson_opens_in_geopandas_at_the_bumps_lon_lat(hersfeld):
     import geopandas
 
     from sbeh_yield.columns import VARIABLES
-    from sbeh_yield.headline import round_value
+    from sbeh_yield.output.headline import round_value
     from sbeh_yield.inputs.location import network_geometry
     from sbeh_yield.inputs.scenario import load_scenario
 
@@ -83,7 +83,7 @@ def test_bumps_geojson_opens_in_geopandas_at_the_bumps_lon_lat(hersfeld):
         point = got.loc[row.bump_id].geometry
         assert _metres((point.x, point.y), nodes[row.osm_id]) < 15.0, row.bump_id
     # the headline's numbers, as the terminal and report.html give them
-    from sbeh_yield.headline import headline
+    from sbeh_yield.output.headline import headline
     from sbeh_yield.output.report_inputs import folder_tables
 
     tables, _ = folder_tables(reports)
@@ -167,7 +167,7 @@ def test_network_map_says_what_it_plots(tmp_path):
 
 def test_the_views_list_only_registered_columns_once():
     from sbeh_yield import columns
-    from sbeh_yield.headline import LABELS
+    from sbeh_yield.output.headline import LABELS
 
     for t in columns.VIEWS.values():
         assert len(set(t.columns)) == len(t.columns) and set(t.columns) <= set(columns.VARIABLES), t.name

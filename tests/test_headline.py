@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 
 from sbeh_yield.cli.main import main
-from sbeh_yield.headline import LABELS, headline, num, records, round_value
+from sbeh_yield.output.headline import LABELS, headline, num, records, round_value
 from sbeh_yield.paths import repo_dir
 
 CAMPUS = repo_dir() / "scenarios" / "campus"
@@ -147,7 +147,8 @@ def test_headline_takes_the_exceedance_where_it_covers_the_rows():
 def test_files_follow_the_umask(tmp_path):
     """Parquet, PNG, logs and report.html are 0644 under umask 022 (not mkstemp's 0600), 0640 under 027."""
     from sbeh_yield.output.html import render_report
-    from sbeh_yield.output.parquet import atomic_path, current_umask, write_parquet
+    from sbeh_yield.io import atomic_path, current_umask
+    from sbeh_yield.output.parquet import write_parquet
     from sbeh_yield.output.plots import plot_energy_by_class
     from sbeh_yield.output.reports import write_tables
 

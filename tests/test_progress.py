@@ -11,7 +11,7 @@ import pytest
 
 from sbeh_yield.cli.main import main
 from sbeh_yield.paths import data_dir, repo_dir
-from sbeh_yield.progress import BatchProgress
+from sbeh_yield.output.progress import BatchProgress
 
 CAMPUS = repo_dir() / "scenarios" / "campus"
 SAMPLE = data_dir() / "counts" / "sample_counts.csv"

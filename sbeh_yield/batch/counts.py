@@ -18,7 +18,7 @@ from sbeh_yield.inputs.design import design_path, load_design
 from sbeh_yield.inputs.validate import check_seed
 from sbeh_yield.paths import data_dir
 from sbeh_yield.results import CountsResult
-from sbeh_yield.software import versions
+from sbeh_yield.output.software import versions
 
 DEFAULT_DESIGN = "paper-prototype"
 

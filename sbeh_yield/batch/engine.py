@@ -21,7 +21,7 @@ While a unit runs, its SUMO run reports its simulated time: ``progress(unit, sim
 crossings)`` is called in the caller's process wherever the unit runs (in process directly; from
 a pool worker through a ``multiprocessing`` queue the pool is started with; from a Dask worker
 as cluster events, ``Worker.log_event`` / ``Client.subscribe_topic``), so one bar
-(:class:`sbeh_yield.progress.BatchProgress`) shows them all.
+(:class:`sbeh_yield.output.progress.BatchProgress`) shows them all.
 """
 
 from __future__ import annotations
@@ -33,12 +33,14 @@ import socket
 import sys
 import threading
 import time
-from typing import Callable, Iterator
+from typing import TYPE_CHECKING, Callable, Iterator
 
-from sbeh_yield.batch.units import Unit
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import code_digest
 from sbeh_yield.inputs.validate import check_workers
+
+if TYPE_CHECKING:  # pragma: no cover
+    from sbeh_yield.batch.units import Unit  # annotations only: the CLI's parser takes ENGINES from here
 
 ENGINES = ("local", "dask")
 

@@ -17,11 +17,14 @@ from typing import Iterable
 
 import pandas as pd
 
+from sbeh_yield import columns
 from sbeh_yield.batch.units import Unit
-from sbeh_yield.output.parquet import share_mode, write_parquet
+from sbeh_yield.io import share_mode
+from sbeh_yield.output.parquet import write_parquet
+from sbeh_yield.output.reports import recover
 
 #: The tables of one unit, each a Parquet file in its store folder.
-PARTS = ("crossings", "axles", "hourly", "daily", "classes", "sizing", "soc", "losses")
+PARTS = columns.UNIT_PARTS
 MANIFEST = "manifest.json"
 
 
@@ -34,7 +37,6 @@ class UnitStore:
     def clean(self) -> None:
         """Remove the ``.part`` folders that runs no longer alive left behind (unit folders and
         the kept traffic tables, ``traffic/``)."""
-        from sbeh_yield.output.reports import recover
 
         recover(self.root)
         recover(self.root / "traffic")

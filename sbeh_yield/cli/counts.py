@@ -10,7 +10,7 @@ from sbeh_yield.harvest.constants import DRIVES
 def register(sub) -> None:
     p = sub.add_parser("counts", help="hourly counts by vehicle class (CSV) -> harvest, budgets, sizing, reports",
                        description="Draw crossings from measured hourly counts by vehicle class with speed "
-                                   "statistics (format: README, 'Measured counts'), harvest every axle, and "
+                                   "statistics (format: docs/usage.md, 'Measured counts'), harvest every axle, and "
                                    "write the same budgets, sizing and reports as 'sbeh-yield run'.")
     p.add_argument("file", help="counts CSV: hour,class,count and speed_mean_kmh,speed_sd_kmh or "
                                 "speed_p15_kmh,speed_p50_kmh,speed_p85_kmh [,bump_id]")
@@ -30,7 +30,7 @@ def run(args) -> int:
     from sbeh_yield.batch.counts import harvest_counts
     from sbeh_yield.cli.run import print_bump_table
     from sbeh_yield.output.reports import check_out, report_names, write_reports
-    from sbeh_yield.progress import step
+    from sbeh_yield.output.progress import step
     from sbeh_yield.results import CountsResult, bump_table, bump_table_json
 
     check_out(args.out, report_names(CountsResult, not args.no_plots))

@@ -43,7 +43,7 @@ def register(sub) -> None:
 
 def unit_line(quiet: bool):
     """``on_unit(done, total, unit, stats)``: one line per finished unit (or found in the store), above the bar."""
-    from sbeh_yield.progress import write
+    from sbeh_yield.output.progress import write
 
     def on_unit(done: int, total: int, unit, stats: dict | None) -> None:
         if quiet:
@@ -56,11 +56,11 @@ def unit_line(quiet: bool):
 
 
 def print_bump_table(table) -> None:
-    """The per-bump headline on stdout, as report.html shows it (:func:`sbeh_yield.headline.text_table`:
+    """The per-bump headline on stdout, as report.html shows it (:func:`sbeh_yield.output.headline.text_table`:
     the same columns, labels, units and digits), with a note on what P50/P90 and "per day" rest on."""
     import pandas as pd
 
-    from sbeh_yield.headline import text_table
+    from sbeh_yield.output.headline import text_table
 
     headers, rows = text_table(table)
     shown = pd.DataFrame(rows, columns=headers)
@@ -102,7 +102,7 @@ def print_year_table(result) -> None:
 def run(args) -> int:
     from sbeh_yield.batch.run import run_scenario
     from sbeh_yield.output.reports import check_out, report_names, write_reports
-    from sbeh_yield.progress import step
+    from sbeh_yield.output.progress import step
     from sbeh_yield.results import RunResult, bump_table, bump_table_json
 
     t0 = time.perf_counter()

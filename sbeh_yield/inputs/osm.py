@@ -485,7 +485,7 @@ def _write_config(folder: Path, demand: Demand) -> Path:
 def _usual_permissions(folder: Path) -> None:
     """The folder and its files as a plain ``mkdir``/``open`` makes them (temporary files and
     folders are private to the user)."""
-    from sbeh_yield.output.parquet import share_mode
+    from sbeh_yield.io import share_mode
 
     share_mode(folder, folder=True)
     for p in folder.iterdir():

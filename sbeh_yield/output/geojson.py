@@ -4,7 +4,7 @@ GeoJSON coordinates are longitude and latitude in WGS 84, so a file is written o
 network has a projection (its ``<location projParameter>``; sumolib's ``convertXY2LonLat`` undoes
 the ``netOffset`` and the projection); a network in plain x/y metres gets none, and the report
 says so. Each bump is a Point feature whose properties are its headline
-(:mod:`sbeh_yield.headline`: delivered P50/P90 and mean [kWh/d], vehicles per day, generator
+(:mod:`sbeh_yield.output.headline`: delivered P50/P90 and mean [kWh/d], vehicles per day, generator
 energy, the devices it runs) with its network position; the properties of each file are a table
 of :mod:`sbeh_yield.columns` (``bumps_geojson``, ``site_candidates_geojson``).
 """
@@ -18,7 +18,9 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield import columns
-from sbeh_yield.output.parquet import atomic_path
+from sbeh_yield.inputs.location import lonlat_of, network_geometry
+from sbeh_yield.io import atomic_path
+from sbeh_yield.output.headline import rounded
 
 #: Decimals of a coordinate [deg]: 1e-7 deg is about 1 cm, finer than any bump's placement
 #: (RFC 7946 section 11.2 advises against more precision than the data has).
@@ -32,9 +34,7 @@ POSITION_DECIMALS = 2
 def features(points: pd.DataFrame, table: str, provenance: dict | None = None) -> dict:
     """A FeatureCollection of Point features at ``lon_deg, lat_deg``; the other columns of
     ``points`` (all registered in ``table``) are each feature's properties, rounded as the headline
-    rounds them (:func:`sbeh_yield.headline.rounded`)."""
-    from sbeh_yield.headline import rounded
-
+    rounds them (:func:`sbeh_yield.output.headline.rounded`)."""
     extra = columns.unregistered(points.columns, table)
     if extra:
         raise ValueError(f"table {table!r}: column(s) {', '.join(extra)} not in sbeh_yield.columns")
@@ -73,8 +73,6 @@ def write(collection: dict, path: str | Path) -> Path:
 
 def bump_points(headline: pd.DataFrame, bumps: pd.DataFrame, net_file: str | Path) -> pd.DataFrame | None:
     """Each headline row at its bump's lon/lat (``bumps_geojson`` columns), or None without a projection."""
-    from sbeh_yield.inputs.location import network_geometry
-
     loc, _ = network_geometry(net_file, bumps)
     if not len(loc) or not np.isfinite(loc[["lon_deg", "lat_deg"]].to_numpy(dtype=float)).all():
         return None
@@ -95,8 +93,6 @@ def write_candidates(candidates: pd.DataFrame, ranking: pd.DataFrame, net_file: 
                      provenance: dict | None = None) -> Path | None:
     """``site_candidates.geojson``: every candidate at its lon/lat with its estimate, rank and (for
     the chosen) its re-run's delivered energy; None where the network has no projection."""
-    from sbeh_yield.inputs.location import lonlat_of
-
     ll = lonlat_of(net_file, candidates["x_m"], candidates["y_m"])
     if ll is None:
         return None

@@ -39,7 +39,7 @@ Tables read (all optional; columns named as the product writes them):
     :func:`sbeh_yield.inputs.location.network_geometry`: ``bump_id, x_m, y_m, lon_deg,
     lat_deg`` and ``road_id, point, x_m, y_m, lon_deg, lat_deg``.
 ``economics_bumps``, ``economics_devices``, ``economics_sensitivity``, ``economics_inputs``, ``irradiation``
-    :meth:`sbeh_yield.studies.economics.Assessment.tables`.
+    :meth:`sbeh_yield.budgets.economics.Assessment.tables`.
 
 The provenance mapping is what the Parquet reports carry (``scenario, seeds, design, drive,
 begin_s, end_s, day_types, config_hash, version, ...``); every key is listed in the last
@@ -58,9 +58,10 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield import __version__
-from sbeh_yield.headline import num  # noqa: F401 - the one number format (also the terminal's)
+from sbeh_yield.output.headline import TEXT_COLUMNS, headline, num, shown, text_table  # num: the one number format
 from sbeh_yield.output import report_figures as fig
-from sbeh_yield.output.parquet import atomic_path
+from sbeh_yield.io import atomic_path
+from sbeh_yield.inputs.vehicles import default_tire
 
 #: Section order: (anchor, title).
 SECTIONS = [
@@ -148,8 +149,7 @@ class _Report:
 
     # shared numbers
     def _bump_energy(self) -> pd.DataFrame:
-        """The headline per bump (:func:`sbeh_yield.headline.headline`): what the terminal shows too."""
-        from sbeh_yield.headline import headline
+        """The headline per bump (:func:`sbeh_yield.output.headline.headline`): what the terminal shows too."""
 
         return headline(self.t)
 
@@ -209,8 +209,6 @@ class _Report:
     def answer(self) -> dict:
         if self.energy is None:
             return {"missing": _why_missing(self.t, "daily")}
-        from sbeh_yield.headline import TEXT_COLUMNS, shown, text_table
-
         e = self.energy.sort_values("energy_delivered_kwh_per_day_p50", ascending=False, kind="stable")
         lcoe = self._by_bump("economics_bumps", "lcoe_p50")
         headers, text = text_table(e)  # as the terminal shows it
@@ -299,7 +297,7 @@ class _Report:
         share = (share / share.sum()).sort_values(ascending=False) if share.sum() > 0 else share
         rows = [[cell(k), ncell(100.0 * v)] for k, v in share.items()]
         return {"images": [image(fig.energy_by_class(c), "energy by vehicle class",
-                                 "Delivered energy per bump by vehicle class [kWh], mean of the seed-days.")],
+                                 "Delivered energy per bump by vehicle class [Wh] in the simulated part of a day, mean of the seed-days.")],
                 "tables": [table("Share of the delivered energy by vehicle class (all bumps)",
                                  ["vehicle class", "share [%]"], rows)]}
 
@@ -479,7 +477,6 @@ LIMIT_NAMES = {"speed": "generator speed", "voltage": "converter voltage", "cuti
 
 
 def _default_tire() -> str:
-    from sbeh_yield.inputs.vehicles import default_tire
 
     return "point-follower" if default_tire() == "point" else "enveloping"
 

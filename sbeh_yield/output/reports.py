@@ -25,7 +25,11 @@ from typing import Callable, Iterable
 import pyarrow.parquet as pq
 
 from sbeh_yield.errors import InputError
-from sbeh_yield.output.parquet import atomic_path, write_parquet
+from sbeh_yield.io import atomic_path
+from sbeh_yield.output.geojson import write_bumps
+from sbeh_yield.output.headline import headline
+from sbeh_yield.output.parquet import write_parquet
+from sbeh_yield.output.report_inputs import report_inputs, result_tables
 
 MANIFEST = "sbeh-yield-reports.json"
 #: The bumps for a GIS (written where the network has a projection).
@@ -161,17 +165,13 @@ def _geojson(result, folder: Path) -> list[Path]:
     scenario = getattr(result, "scenario", None)
     if scenario is None:
         return []
-    from sbeh_yield.output.geojson import write_bumps
-    from sbeh_yield.results import bump_table
-
-    path = write_bumps(bump_table(result), scenario.bumps, scenario.net_file, folder / GEOJSON, result.provenance)
+    path = write_bumps(headline(result_tables(result)), scenario.bumps, scenario.net_file, folder / GEOJSON, result.provenance)
     return [] if path is None else [path]
 
 
 def _page(result, folder: Path) -> Path:
     """``report.html``: the self-contained page of the result (:mod:`sbeh_yield.output.html`)."""
     from sbeh_yield.output.html import render_report
-    from sbeh_yield.output.report_inputs import report_inputs, result_tables
 
     tables, provenance, notes = report_inputs(result_tables(result), result.provenance,
                                               scenario=getattr(result, "scenario", None))
@@ -262,9 +262,8 @@ def _network_map(result, scenario, first: tuple, folder: Path) -> Path:
     """``network_map.png``: the headline's delivered P50 per bump [kWh/day] (the terminal's and the
     page's number) of the first design and day type, and what "a day" is in this run."""
     from sbeh_yield.output import plots as pl
-    from sbeh_yield.results import bump_table
 
-    table = bump_table(result)
+    table = headline(result_tables(result))  # the terminal's table (sbeh_yield.results.bump_table)
     for key, value in zip(("design", "day_type"), first):
         if key in table:
             table = table[table[key] == value]

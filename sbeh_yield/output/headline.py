@@ -26,6 +26,8 @@ from typing import Mapping
 import numpy as np
 import pandas as pd
 
+from sbeh_yield.columns import VARIABLES, require
+
 #: Digits a headline number is shown with. The default model's error against the public
 #: measurements is 27 % (docs/validation.md) and P50/P90 spread by tens of percent: a fourth
 #: digit would be noise.
@@ -102,8 +104,6 @@ def headline(tables: Mapping[str, pd.DataFrame]) -> pd.DataFrame:
     where ``daily`` is its expansion), ``exceedance``, ``sizing`` and ``classes``. The ``basis``
     column says where P50/P90 came from (``exceedance`` or ``seed-days``).
     """
-    from sbeh_yield.columns import require
-
     daily = tables["daily"]
     require(daily, ["seed", "bump_id", "day", "duration_s", "energy_delivered_wh"], what="daily")
     d = daily[daily["duration_s"] > 0].copy()
@@ -215,8 +215,6 @@ def _class_shares(classes: pd.DataFrame | None, keys: list[str]) -> dict:
 
 def units() -> dict[str, str | None]:
     """``{column: unit}`` of the headline (from the column registry)."""
-    from sbeh_yield.columns import VARIABLES
-
     return {c: VARIABLES[c].unit for c in LABELS}
 
 

@@ -13,6 +13,8 @@ import html
 
 import pandas as pd
 
+from sbeh_yield.output.headline import num, text_table
+
 #: Bumps listed in a repr's headline before "... and N more".
 MAX_BUMPS = 8
 
@@ -25,7 +27,7 @@ class Summary:
         return ""
 
     def _summary_headline(self) -> pd.DataFrame | None:
-        """The per-bump headline (:mod:`sbeh_yield.headline`), or None."""
+        """The per-bump headline (:mod:`sbeh_yield.output.headline`), or None."""
         return None
 
     def _summary_tables(self) -> list[tuple[str, pd.DataFrame]]:
@@ -39,8 +41,6 @@ class Summary:
         lines = [f"{type(self).__name__}: {self._summary_head()}".rstrip(": ")]
         table = _safe(self._summary_headline)
         if table is not None and len(table) and "energy_delivered_kwh_per_day_p50" in table:
-            from sbeh_yield.headline import num
-
             items = [f"{b} {num(v)}" for b, v in zip(_labels(table), table["energy_delivered_kwh_per_day_p50"])]
             more = f", ... and {len(items) - MAX_BUMPS} more" if len(items) > MAX_BUMPS else ""
             lines.append("  delivered P50 [kWh/day]: " + ", ".join(items[:MAX_BUMPS]) + more)
@@ -53,8 +53,6 @@ class Summary:
         parts = [f"<div><p><b>{html.escape(type(self).__name__)}</b>: {html.escape(self._summary_head())}</p>"]
         table = _safe(self._summary_headline)
         if table is not None and len(table):
-            from sbeh_yield.headline import text_table
-
             headers, rows = text_table(table.head(MAX_BUMPS * 4))
             parts.append("<table><thead><tr>" + "".join(f"<th>{html.escape(h)}</th>" for h in headers)
                          + "</tr></thead><tbody>"

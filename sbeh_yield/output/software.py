@@ -11,6 +11,8 @@ from __future__ import annotations
 import functools
 from importlib import metadata
 
+from sbeh_yield import __version__
+
 #: Distribution name -> provenance key.
 PACKAGES = {"libsumo": "sumo", "eclipse-sumo": "eclipse_sumo", "sumolib": "sumolib", "numpy": "numpy",
             "numba": "numba", "pandas": "pandas", "pyarrow": "pyarrow", "sbeh-yield": "sbeh_yield"}
@@ -21,8 +23,6 @@ def versions() -> dict[str, str]:
     """``{key: version}`` of :data:`PACKAGES` (``"not installed"`` for one that is missing); the
     product's own version is :data:`sbeh_yield.__version__`, whatever the metadata says (an
     editable install keeps the metadata of its install time)."""
-    from sbeh_yield import __version__
-
     out = {}
     for dist, key in PACKAGES.items():
         try:
