@@ -22,7 +22,7 @@ from sbeh_yield.errors import InputError
 from sbeh_yield.io import atomic_path
 from sbeh_yield.paths import repo_dir
 
-DTYPES = ("int64", "float64", "string", "bool")
+DTYPES = ("int64", "float64", "string", "bool", "list", "map")  # list, map: JSON arrays and objects (--json, GeoJSON)
 
 
 @dataclass(frozen=True)
@@ -354,6 +354,24 @@ _var("over_rating_share", "float64", "1", "share of axles that drove the generat
 _var("axles_total", "int64", "1", "axle crossings of the class at the bump in the swept axles")
 
 
+# --- the headline per bump (sbeh_yield/output/headline.py: terminal, --json, report.html, bumps.geojson) ------
+for _stat, _what in (("p50", "exceeded with 50 % probability"), ("p90", "exceeded with 90 % probability"),
+                     ("mean", "mean")):
+    _var(f"energy_delivered_kwh_per_day_{_stat}", "float64", "kWh/d",
+         f"delivered energy a day, {_what} (over every uncertainty source where the exceedance covers the row, "
+         "else over the seed-days)")
+_var("generator_energy_kwh_per_day", "float64", "kWh/d",
+     "generator energy a day, mean (before the rated chain's limits and the power electronics)")
+_var("clipped_energy_kwh_per_day", "float64", "kWh/d", "what the rated chain's limits cost a day, mean")
+_var("clipped_share", "float64", "1", "clipped energy over the converter's energy plus it")
+_var("energy_delivered_kwh_in_window", "float64", "kWh", "delivered energy in the simulated window, mean over seeds")
+_var("devices_run", "list", None, "devices the bump runs with the default battery (the worst seed decides)")
+_var("devices_need_battery_wh", "map", "Wh", "device -> the larger battery it runs with (the worst seed decides)")
+_var("delivered_share_by_class", "map", "1", "vehicle class -> its share of the delivered energy, largest first")
+_var("basis", "string", None, "where P50 and P90 come from: exceedance (every uncertainty source) or seed-days")
+_var("lon_deg", "float64", "deg", "longitude (WGS 84) from the network's projection")
+_var("lat_deg", "float64", "deg", "latitude (WGS 84) from the network's projection")
+
 _RUN_KEYS = ("seed", "day_type", "design", "bump_id")
 _CLIPPED_WH = ("clipped_speed_wh", "clipped_voltage_wh", "clipped_cutin_wh", "clipped_current_wh", "clipped_power_wh")
 
@@ -468,6 +486,29 @@ TABLES: dict[str, Table] = {t.name: t for t in (
            "load_power_w", "current_a", "voltage_v")),
 )}
 
+#: Tables that are not Parquet reports: the headline the terminal, ``--json`` and report.html
+#: show (:mod:`sbeh_yield.output.headline`) and the properties of the GeoJSON files
+#: (:mod:`sbeh_yield.output.geojson`); documented in docs/outputs.md, not in the README's report tables.
+VIEWS: dict[str, Table] = {t.name: t for t in (
+    Table("headline", "one bump (per design and day type where several): what the terminal, --json and "
+                      "report.html show",
+          ("design", "day_type", "bump_id", "energy_delivered_kwh_per_day_p50", "energy_delivered_kwh_per_day_p90",
+           "energy_delivered_kwh_per_day_mean", "vehicles_per_day", "generator_energy_kwh_per_day",
+           "clipped_energy_kwh_per_day", "clipped_share", "energy_delivered_kwh_in_window", "devices_run",
+           "devices_need_battery_wh", "delivered_share_by_class", "basis"),
+          overrides=(("vehicles_per_day", "1/d", "vehicles a day, mean (a window: expanded by its profile)"),)),
+    Table("bumps_geojson", "one bump: the properties of its Point feature in bumps.geojson (WGS 84)",
+          ("bump_id", "design", "day_type", "edge", "pos_m", "x_m", "y_m", "lon_deg", "lat_deg",
+           "energy_delivered_kwh_per_day_p50", "energy_delivered_kwh_per_day_p90", "energy_delivered_kwh_per_day_mean",
+           "vehicles_per_day", "generator_energy_kwh_per_day", "devices_run", "devices_need_battery_wh"),
+          overrides=(("x_m", "m", "network x coordinate of the bump"), ("y_m", "m", "network y coordinate of the bump"),
+                     ("edge", None, "SUMO edge id of the bump (opaque string)"))),
+    Table("site_candidates_geojson", "one candidate site: the properties of its Point feature in "
+                                     "site_candidates.geojson (WGS 84)",
+          ("rank", "bump_id", "edge", "pos_m", "x_m", "y_m", "lon_deg", "lat_deg", "eligible", "reason",
+           "est_vehicles_per_day", "est_energy_delivered_wh_per_day", "score", "rerun_energy_delivered_wh_per_day")),
+)}
+
 #: The tables of the model chain, axles to state of charge (:mod:`sbeh_yield.chain`).
 CHAIN_REPORTS = ("axles", "hourly", "daily", "classes", "sizing", "soc")
 #: The tables of the yield assessment (:mod:`sbeh_yield.budgets.assessment`).
@@ -483,15 +524,16 @@ COUNTS_REPORTS = ("crossings", *CHAIN_REPORTS[:4], "summary", *CHAIN_REPORTS[4:]
 
 
 def table(name: str) -> Table:
+    """A report table (:data:`TABLES`) or a view (:data:`VIEWS`) by name."""
     try:
-        return TABLES[name]
+        return TABLES[name] if name in TABLES else VIEWS[name]
     except KeyError:
-        raise KeyError(f"no table {name!r} in the column registry (known: {', '.join(TABLES)})") from None
+        raise KeyError(f"no table {name!r} in the column registry (known: {', '.join([*TABLES, *VIEWS])})") from None
 
 
 def units_of(columns: Iterable[str], table_name: str | None = None) -> dict[str, str]:
     """``{column: unit}`` of the registered columns among ``columns`` that have a unit."""
-    t = TABLES.get(table_name) if table_name else None
+    t = (TABLES.get(table_name) or VIEWS.get(table_name)) if table_name else None
     out = {}
     for name in map(str, columns):
         if name in VARIABLES:
@@ -526,7 +568,7 @@ def markdown(names: Iterable[str] = TABLES) -> str:
     """The report tables as Markdown: per table one collapsible block of column | unit | meaning."""
     blocks = []
     for name in names:
-        t = TABLES[name]
+        t = table(name)
         lines = [f"<details><summary><code>{name}</code>: {t.row}</summary>", "",
                  "| column | type | unit | meaning |", "|---|---|---|---|"]
         for c in t.columns:
@@ -539,7 +581,9 @@ def markdown(names: Iterable[str] = TABLES) -> str:
 
 def readme_block() -> str:
     """The generated block of :data:`DOCS_PAGE` (named from when it was in the README)."""
-    return f"{DOCS_BEGIN}\n\n{markdown()}\n\n{DOCS_END}"
+    views = ("Not Parquet files: the headline every view shows (the terminal, `--json`, report.html; "
+             "docs/outputs.md) and the properties of the GeoJSON files.")
+    return f"{DOCS_BEGIN}\n\n{markdown()}\n\n{views}\n\n{markdown(VIEWS)}\n\n{DOCS_END}"
 
 
 def update_docs(text: str) -> str:
@@ -574,7 +618,7 @@ def _main(argv: list[str] | None = None) -> int:
     return 0
 
 
-__all__ = ["Column", "Table", "VARIABLES", "TABLES", "RUN_REPORTS", "COUNTS_REPORTS", "table", "units_of",
+__all__ = ["Column", "Table", "VARIABLES", "TABLES", "VIEWS", "RUN_REPORTS", "COUNTS_REPORTS", "table", "units_of",
            "unregistered", "require", "markdown", "readme_block", "update_docs", "DOCS_PAGE"]
 
 if __name__ == "__main__":

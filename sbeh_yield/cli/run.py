@@ -41,61 +41,44 @@ def register(sub) -> None:
     p.set_defaults(func=run)
 
 
-class Progress:
-    """Simulated time and crossings on stderr, at most every half second."""
+def unit_line(quiet: bool):
+    """``on_unit(done, total, unit, stats)``: one line per finished unit (or found in the store), above the bar."""
+    from sbeh_yield.output.progress import write
 
-    def __init__(self, quiet: bool):
-        self.quiet, self.last = quiet, 0.0
-        self.tty = sys.stderr.isatty()
-
-    def __call__(self, seed: int, sim_s: float, crossings: int) -> None:
-        now = time.monotonic()
-        if self.quiet or now - self.last < (0.5 if self.tty else 5.0):
-            return
-        self.last = now
-        h, rem = divmod(int(sim_s), 3600)
-        text = f"seed {seed}: simulated {h:02d}:{rem // 60:02d}, {crossings:,} crossings"
-        print(f"\r{text}" if self.tty else text, end="" if self.tty else "\n", file=sys.stderr, flush=True)
-
-    def unit(self, done: int, total: int, unit, stats: dict | None) -> None:
-        """One line per finished unit (or found in the store)."""
-        if self.quiet:
+    def on_unit(done: int, total: int, unit, stats: dict | None) -> None:
+        if quiet:
             return
         what = "found in the store" if stats is None else (
             f"{stats['crossings']:,} crossings in {stats['wall_s']:.1f} s (pid {stats['pid']})")
-        print(f"\r[{done}/{total}] {unit.label()}: {what}".ljust(70 if self.tty else 0), file=sys.stderr, flush=True)
-        self.last = 0.0
+        write(f"[{done}/{total}] {unit.label()}: {what}")
 
-    def done(self, text: str) -> None:
-        if not self.quiet:
-            print(f"\r{text}".ljust(70) if self.tty else text, file=sys.stderr, flush=True)
+    return on_unit
 
 
 def print_bump_table(table) -> None:
-    """The per-bump summary on stdout, numbers rounded for reading; the energy the generator's and
-    converter's ratings clip is shown where it is above 1 % of the load-side energy."""
+    """The per-bump headline on stdout, as report.html shows it (:func:`sbeh_yield.output.headline.text_table`:
+    the same columns, labels, units and digits), with a note on what P50/P90 and "per day" rest on."""
     import pandas as pd
 
-    from sbeh_yield.results import CLIPPED_SHOWN_SHARE
+    from sbeh_yield.output.headline import text_table
 
-    table = table.copy()
-    shown = table["clipped_share"] > CLIPPED_SHOWN_SHARE if "clipped_share" in table else None
-    if shown is not None and shown.any():
-        table["clipped"] = [f"{kwh:.3f} kWh/d ({share:.0%})" if show else "-" for kwh, share, show
-                            in zip(table["clipped_kwh_per_day"], table["clipped_share"], shown)]
-    table = table.drop(columns=[c for c in ("clipped_kwh_per_day", "clipped_share") if c in table])
-    with pd.option_context("display.width", 200, "display.max_columns", 20, "display.max_colwidth", 70):
-        print(table.to_string(index=False, formatters={
-            "vehicles_per_day": "{:,.0f}".format, "kwh_per_day": "{:.3f}".format, "kwh_in_window": "{:.3f}".format,
-            "mean_power_w": "{:.2f}".format}))
-    if "clipped" in table:
+    headers, rows = text_table(table)
+    shown = pd.DataFrame(rows, columns=headers)
+    with pd.option_context("display.width", 250, "display.max_columns", 30, "display.max_colwidth", 80):
+        print(shown.to_string(index=False))
+    basis = table["basis"].iloc[0] if "basis" in table and len(table) else "seed-days"
+    print("(P50, P90: the daily delivered energy exceeded with 50 % and 90 % probability "
+          + ("over every uncertainty source, exceedance.parquet" if basis == "exceedance" else
+             "over the simulated seed-days") + "; delivered: after the rated chain and the power electronics; "
+          "generator energy: before them; devices: the worst seed decides)")
+    if "clipped by the ratings [kWh/day]" in headers:
         print("(clipped: what the rated chain's limits cost, not delivered: the winding's extra loss while the brake "
               "chopper holds the bus at the generator's speed or the converter's voltage limit, and the bus energy the "
               "chopper burns below the converter's start-up voltage or above its ratings; share of the converter's "
               "energy plus it; per limit in daily.parquet and report.html; docs/physics.md, Rated chain)")
-    if "profile" in table:
-        print(f"(a window shorter than a day: per day is the window expanded by the hourly profile "
-              f"'{table['profile'].iloc[0]}', window.parquet; kwh_in_window is as simulated)")
+    if "energy_delivered_kwh_in_window" in table:
+        print("(a window shorter than a day: per day is the window expanded by its hourly profile, window.parquet; "
+              "'delivered in the simulated window' is as simulated)")
 
 
 def print_year_table(result) -> None:
@@ -119,30 +102,31 @@ def print_year_table(result) -> None:
 def run(args) -> int:
     from sbeh_yield.batch.run import run_scenario
     from sbeh_yield.output.reports import check_out, report_names, write_reports
+    from sbeh_yield.output.progress import step
     from sbeh_yield.results import RunResult, bump_table, bump_table_json
 
-    progress = Progress(args.quiet)
     t0 = time.perf_counter()
     if args.scheduler and args.engine != "dask":
         raise InputError("a scheduler address needs --engine dask", field="--scheduler")
     store = Path(args.store) if args.store else Path(args.out) / "units"
     check_out(args.out, report_names(RunResult, not args.no_plots), store=store)
     result = run_scenario(args.scenario, seeds=args.seeds, design=args.design, drive=args.drive,
-                          progress=progress, begin_s=args.begin_s, end_s=args.end_s,
+                          progress=not args.quiet, begin_s=args.begin_s, end_s=args.end_s,
                           day_types=args.day_types, engine=args.engine, workers=args.workers,
-                          scheduler=args.scheduler, store=store, on_unit=progress.unit)
-    progress.done(f"{len(result.units)} unit(s) ({len(result.ran)} run, {len(result.reused)} found in {store}): "
-                  f"{len(result.crossings):,} crossings, {len(result.axles):,} axles in "
-                  f"{time.perf_counter() - t0:.1f} s")
+                          scheduler=args.scheduler, store=store, on_unit=unit_line(args.quiet))
+    done = (f"{len(result.units)} unit(s) ({len(result.ran)} run, {len(result.reused)} found in {store}): "
+            f"{len(result.crossings):,} crossings, {len(result.axles):,} axles in {time.perf_counter() - t0:.1f} s")
     if not args.quiet:
+        print(done, file=sys.stderr)
         from sbeh_yield.batch.accounting import summary_line
 
         print(summary_line(result.provenance["traffic"]), file=sys.stderr)
     from sbeh_yield.budgets.demand_fit import fit_line
 
     fit = fit_line(result.demand_fit)
-    paths = write_reports(result, args.out, plots=not args.no_plots, quiet=args.quiet,
-                          logs={"sumo.log": result.sumo_log})
+    with step("reports written"):
+        paths = write_reports(result, args.out, plots=not args.no_plots, quiet=args.quiet,
+                              logs={"sumo.log": result.sumo_log})
     if args.json:
         print(bump_table_json(bump_table(result)))
         return 0

@@ -50,6 +50,9 @@ from sbeh_yield.studies import costs
 from sbeh_yield.traffic import netprep
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.validate import check_candidate_count
+from sbeh_yield.output.geojson import write_candidates
+from sbeh_yield.output.headline import num
+from sbeh_yield.output.reprs import Summary
 from sbeh_yield.chain import ModelChain, check_drive
 from sbeh_yield.inputs.csvtable import write_csv_table
 from sbeh_yield.inputs.design import load_design
@@ -339,8 +342,8 @@ def rank(est: pd.DataFrame, net, *, top: int = 5, max_speed_kmh: float = 50.0,
 
 # --- the whole study -------------------------------------------------------------------------
 
-@dataclass
-class SiteResult:
+@dataclass(repr=False)
+class SiteResult(Summary):
     """A siting study. ``candidates``: every candidate with estimate, eligibility and rank;
     ``ranking``: the chosen bumps, estimate and re-run side by side with costs and comfort."""
 
@@ -351,6 +354,16 @@ class SiteResult:
     scan: costs.SimOutput
     rerun: costs.SimOutput
     provenance: dict = field(default_factory=dict)
+
+    def _summary_head(self) -> str:
+        p = self.provenance
+        best = ", ".join(f"{b} {num(v / 1000.0)}" for b, v in zip(self.ranking["bump_id"],
+                                                                    self.ranking["rerun_energy_delivered_wh_per_day"]))
+        return (f"{p.get('scenario', '')}, {len(self.candidates):,} candidates, {len(self.ranking)} chosen "
+                f"(delivered in the re-run, scaled to a day [kWh/day]: {best})")
+
+    def _summary_tables(self) -> list[tuple[str, pd.DataFrame]]:
+        return [("candidates", self.candidates), ("ranking", self.ranking), ("chosen_bumps", self.chosen_bumps)]
 
 
 def chosen_budgets(result: SiteResult) -> dict[str, pd.DataFrame]:
@@ -477,7 +490,8 @@ def side_by_side(chosen: pd.DataFrame, cost: pd.DataFrame, rerun: costs.SimOutpu
 
 def write_site_reports(result: SiteResult, out: str | Path) -> dict[str, Path]:
     """``site_ranking.parquet`` (chosen, side by side), ``site_candidates.parquet`` (all),
-    ``chosen_bumps.csv`` (a scenario bump file) and ``site_map.png``, written together."""
+    ``chosen_bumps.csv`` (a scenario bump file), ``site_map.png``, ``report.html`` and, where the
+    network has a projection, ``site_candidates.geojson`` (WGS 84), written together."""
     from sbeh_yield.output.plots import plot_network_map
 
     prov = dict(result.provenance)
@@ -491,15 +505,18 @@ def write_site_reports(result: SiteResult, out: str | Path) -> dict[str, Path]:
         page, page_prov, notes = report_inputs(chosen_budgets(result), prov, scenario=result.scenario)
         notes = [f"Siting study: the page shows the {len(result.ranking)} chosen sites re-run with real bumps; "
                  "site_ranking.parquet ranks every candidate.", *notes]
+        geo = write_candidates(result.candidates, result.ranking, result.scenario.net_file,
+                               folder / "site_candidates.geojson", prov)
         return [write_bump_csv(result.ranking, folder / "chosen_bumps.csv"),
-                plot_network_map(result.scenario.net_file, result.ranking[["bump_id", "edge", "pos_m"]], energy,
-                                 folder / "site_map.png",
-                                 title=f"{result.scenario.name}: chosen sites, delivered energy with real bumps "
-                                       "[Wh/day]"),
-                render_report(page, folder / "report.html", provenance=page_prov, notes=notes)]
+                plot_network_map(result.scenario.net_file, result.ranking[["bump_id", "edge", "pos_m"]],
+                                 energy / 1000.0, folder / "site_map.png",
+                                 title=f"{result.scenario.name}: chosen sites, delivered energy with real bumps",
+                                 what="delivered energy in the re-run, scaled to a day [kWh/day]"),
+                render_report(page, folder / "report.html", provenance=page_prov, notes=notes)] + \
+            ([] if geo is None else [geo])
 
     paths = write_tables(tables, out, provenance=prov, units=units, extra=extra)
-    return dict(zip(("ranking", "candidates", "bumps", "map", "report"), paths))
+    return dict(zip(("ranking", "candidates", "bumps", "map", "report", "candidates_geojson"), paths))
 
 
 __all__ = ["site_scenario", "SiteResult", "generate_candidates", "read_candidates", "scan",
