@@ -3,12 +3,13 @@
 numba compiles the kernel on its first use with each tire model and keeps the machine code in its
 cache (``__pycache__`` beside ``kernel.py``, or ``$NUMBA_CACHE_DIR``); later runs load it in well
 under a second. A compile is what numba's ``numba:compile`` event marks (a cache load is not),
-so the line appears only when a compile really starts, once per process.
+so the line appears only when a compile really starts, once per process (not with ``-q``).
 """
 
 from __future__ import annotations
 
 import contextlib
+import logging
 import sys
 from typing import Iterator
 
@@ -17,7 +18,7 @@ _said = False
 
 def _say(what: str) -> None:
     global _said
-    if not _said:
+    if not _said and logging.getLogger("sbeh_yield").isEnabledFor(logging.WARNING):  # -q: silent
         _said = True
         print(f"sbeh-yield: compiling the harvest kernel for the {what} (once per machine: later runs load it "
               "from numba's cache)", file=sys.stderr, flush=True)
