@@ -24,11 +24,12 @@ profile input is linear in time. So:
   own cubic along the step, and a redo that ends after another event has fired is redone to that
   one (nearly simultaneous events in the right order);
 * the right-hand side and the event functions are written on scalars, not on the scratch
-  arrays: numba keeps the stages in registers (2.3x faster than the array form);
+  arrays: numba keeps the stages in registers (benchmarks/README.md has the figures);
 * what every step runs (the RK4 stages, the event functions, the step's peak speed) is inlined
-  at numba's IR level (``inline="always"``); what only an event runs (:func:`_settle`,
-  :func:`_switch`, :func:`_redo_to_event`, the root finders, the stop and clutch impacts, the
-  rated chain's pieces) is a call;
+  at numba's IR level (``inline="always"``), each at one site (the three later RK4 stages are one
+  loop around one right-hand side: numba compiles it once, LLVM unrolls it); what only an event
+  runs (:func:`_mode_start`, :func:`_settle`, :func:`_switch`, :func:`_redo_to_event`, the root
+  finders, the stop and clutch impacts, the rated chain's pieces) is a call;
 * energy terms (electrical, mechanical, tire work) integrated as extra RK4 states, impact
   losses booked exactly at each impact;
 * once the tire has left, the cover rests on the upper stop and the bus is below its clamp, the
@@ -57,9 +58,6 @@ import math
 import numpy as np
 from numba import njit, prange
 
-from sbeh_yield import startup
-
-startup.numba_loaded()  # the program: numba's first use without SciPy's import (startup.py)
 
 GRAVITY_MPS2 = 9.80665
 
@@ -360,7 +358,7 @@ def _rates(ys, vs, yu, vu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, v
     tire force on the cover [N] as its last entry (for the event functions at this state).
 
     Scalars in, a tuple out: numba keeps them in registers (arrays that may alias cost a
-    store and reload per term, five times slower).
+    store and reload per term).
     """
     f_tc = 0.0
     dys = 0.0
@@ -534,20 +532,36 @@ def _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, out):
     """One classical RK4 step of size h from (s, t) with first stage f0 given; result in out.
 
     Returns the mean of the tire forces on the cover at the two mid-step stages (a mid-step
-    value for the grazing check of the enveloping tire)."""
+    value for the grazing check of the enveloping tire). The three later stages are one loop
+    around one right-hand side (LLVM unrolls it; numba compiles the right-hand side once)."""
     hh = 0.5 * h
     x0, x1, x2, x3, x4, x5, x6 = s[S_YS], s[S_VS], s[S_YU], s[S_VU], s[S_XB], s[S_VB], s[S_W]
-    k1 = (f0[0], f0[1], f0[2], f0[3], f0[4], f0[5], f0[6], f0[7], f0[8], f0[9])
-    k2 = _rates(x0 + hh * k1[0], x1 + hh * k1[1], x2 + hh * k1[2], x3 + hh * k1[3], x4 + hh * k1[4],
-                x5 + hh * k1[5], x6 + hh * k1[6], t + hh, c, mmr, contact, cover, engaged, sgn, veh, patch)
-    k3 = _rates(x0 + hh * k2[0], x1 + hh * k2[1], x2 + hh * k2[2], x3 + hh * k2[3], x4 + hh * k2[4],
-                x5 + hh * k2[5], x6 + hh * k2[6], t + hh, c, mmr, contact, cover, engaged, sgn, veh, patch)
-    k4 = _rates(x0 + h * k3[0], x1 + h * k3[1], x2 + h * k3[2], x3 + h * k3[3], x4 + h * k3[4],
-                x5 + h * k3[5], x6 + h * k3[6], t + h, c, mmr, contact, cover, engaged, sgn, veh, patch)
+    k = (f0[0], f0[1], f0[2], f0[3], f0[4], f0[5], f0[6], f0[7], f0[8], f0[9], 0.0)
+    acc = k
+    f_mid = 0.0
+    for stage in range(3):
+        a = h if stage == 2 else hh
+        k = _rates(x0 + a * k[0], x1 + a * k[1], x2 + a * k[2], x3 + a * k[3], x4 + a * k[4],
+                   x5 + a * k[5], x6 + a * k[6], t + a, c, mmr, contact, cover, engaged, sgn, veh, patch)
+        wgt = 1.0 if stage == 2 else 2.0
+        acc = (acc[0] + wgt * k[0], acc[1] + wgt * k[1], acc[2] + wgt * k[2], acc[3] + wgt * k[3],
+               acc[4] + wgt * k[4], acc[5] + wgt * k[5], acc[6] + wgt * k[6], acc[7] + wgt * k[7],
+               acc[8] + wgt * k[8], acc[9] + wgt * k[9], 0.0)
+        if stage < 2:
+            f_mid += 0.5 * k[N_STATE]
     h6 = h / 6.0
     for i in range(N_STATE):
-        out[i] = s[i] + h6 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i])
-    return 0.5 * (k2[N_STATE] + k3[N_STATE])
+        out[i] = s[i] + h6 * acc[i]
+    return f_mid
+
+
+@njit(cache=True)
+def _mode_start(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0, g0):
+    """The rates ``f0`` and the event functions ``g0`` at ``(s, t)`` in a new mode; returns the tire
+    force on the cover there [N] (called at events only)."""
+    f_tc0 = _deriv(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0)
+    _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, g0, f_tc0)
+    return f_tc0
 
 
 @njit(cache=True)
@@ -713,10 +727,18 @@ def _first_event(s, f0, s1, f1, g0, g1, f_tc0, f_mid, f_tc1, t, h, c, mmr, conta
     if patch is not None and veh and contact == PATCH:
         fa = f_tc0 + (4.0 * f_mid - 3.0 * f_tc0 - f_tc1)
         fb = f_tc1 - (f_tc0 - 4.0 * f_mid + 3.0 * f_tc1)
-    ga = _events_x(s[S_YU] + h * f0[S_YU], s[S_XB] + h * f0[S_XB], s[S_VB] + h * f0[S_VB], s[S_W] + h * f0[S_W], t + h,
-                   c, mmr, contact, cover, engaged, sgn, veh, patch, fa)
-    gb = _events_x(s1[S_YU] - h * f1[S_YU], s1[S_XB] - h * f1[S_XB], s1[S_VB] - h * f1[S_VB], s1[S_W] - h * f1[S_W],
-                   t, c, mmr, contact, cover, engaged, sgn, veh, patch, fb)
+    # the event functions one Euler step past each end (their end slopes): one site, two passes
+    ga = (0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0)
+    gb = ga
+    for end in range(2):
+        x, r, sign = (s, f0, 1.0) if end == 0 else (s1, f1, -1.0)
+        gx = _events_x(x[S_YU] + sign * h * r[S_YU], x[S_XB] + sign * h * r[S_XB], x[S_VB] + sign * h * r[S_VB],
+                       x[S_W] + sign * h * r[S_W], t + h if end == 0 else t, c, mmr, contact, cover, engaged, sgn,
+                       veh, patch, fa if end == 0 else fb)
+        if end == 0:
+            ga = gx
+        else:
+            gb = gx
     for k in range(N_EVENTS):
         if g0[k] <= 0.0:
             continue
@@ -1284,7 +1306,6 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
     g1 = w[6]
     gs = w[7]
     cuts = w[8]
-    mb = dp[D_MB]
     me = dp[D_ME]
     cb = dp[D_CE] + dp[D_CM]
     ce = dp[D_CE]
@@ -1357,8 +1378,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             contact, cover, engaged, sgn, clamped, loss = _settle(s, t, c, mmr, contact, cover, engaged, sgn, veh,
                                                                   patch, clamped)
             impact += loss
-            f_tc0 = _deriv(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0)
-            _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, g0, f_tc0)
+            f_tc0 = _mode_start(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0, g0)
         if veh:
             acc = abs(f0[S_VS])
             if acc > peak_acc:
