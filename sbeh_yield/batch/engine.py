@@ -29,6 +29,7 @@ import threading
 import time
 from typing import Callable, Iterator
 
+from sbeh_yield import lifeline
 from sbeh_yield.batch.units import Unit
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import code_digest
@@ -87,17 +88,26 @@ def _numba_threads_now() -> int:
     return int(numba.get_num_threads()) if numba is not None else 0
 
 
-def _init_pool_worker(threads: int) -> None:
-    """Pool initializer: numba threads before numba starts its pool (and after, if it already has);
-    the worker exits without the interpreter's last garbage collections, as the program does
+def _init_pool_worker(threads: int, parent_pid: int | None = None) -> None:
+    """Pool initializer: the worker ends when ``parent_pid`` (the run) dies
+    (:func:`sbeh_yield.lifeline.die_with_parent`: no orphans after a ``kill -9``); numba threads
+    before numba starts its pool (and after, if it already has); the worker exits without the
+    interpreter's last garbage collections, as the program does
     (:func:`sbeh_yield.cli.main.command_line`: its tables are written and sent by then, and
     ``atexit`` work still runs), so that a pool's shutdown does not wait for them."""
     import atexit
     import gc
 
+    if parent_pid is not None:
+        lifeline.die_with_parent(parent_pid)
     os.environ["NUMBA_NUM_THREADS"] = str(threads)
     _set_numba_threads(threads)
     atexit.register(gc.freeze)
+
+
+def _die_with_parent() -> None:
+    """A local Dask worker: end when its parent (this run, whose nanny started it) dies."""
+    lifeline.die_with_parent(os.getppid())
 
 
 def _kept(unit: Unit, result: tuple, keep: Callable | None) -> tuple:
@@ -183,7 +193,7 @@ class LocalEngine:
 
         n = self.size(n_units)
         pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"),
-                                   initializer=_init_pool_worker, initargs=(numba_threads(n),))
+                                   initializer=_init_pool_worker, initargs=(numba_threads(n), os.getpid()))
         try:
             yield functools.partial(_run_on_pool, pool)
         finally:
@@ -227,6 +237,7 @@ class DaskEngine:
                     n_workers=self.workers or cores(), threads_per_worker=1, processes=True,
                     host="127.0.0.1", dashboard_address=None))
                 client = stack.enter_context(Client(cluster))
+                client.run(_die_with_parent)  # the local workers end with this process
             yield client
 
     def run(self, units: list[Unit], work: Callable, progress: Callable | None = None

@@ -26,6 +26,7 @@ from typing import Callable, Sequence
 
 import pandas as pd
 
+from sbeh_yield import lifeline
 from sbeh_yield import __version__
 from sbeh_yield.batch import accounting, engine as eng
 from sbeh_yield.batch.store import PARTS, UnitStore, pending
@@ -150,7 +151,7 @@ def _traffic(unit, scenario, day_type, progress, traffic_store, fork: bool, whil
         stats = json.loads((folder / "stats.json").read_text())
         tables = [pd.read_parquet(folder / f"{n}.parquet") for n in TRAFFIC_PARTS]
         return tables[0], tables[1], {**stats, "traffic_reused": True}
-    with tempfile.TemporaryDirectory(prefix="sbeh-unit-") as work:
+    with lifeline.temporary_folder("unit") as work:
         sc = daytypes.scenario_for(scenario, day_type, Path(work))
         traffic = run_traffic(sc, unit.seed, progress=progress, begin_s=unit.begin_s, end_s=unit.end_s,
                               fork_sumo=fork, while_waiting=while_waiting)
@@ -248,7 +249,8 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
     begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
                               scenario.end_s if end_s is None else end_s)
     units = plan_units(scenario, chosen, seed_list, choices, drive, begin, end)
-    with tempfile.TemporaryDirectory(prefix="sbeh-store-") as tmp:
+    lifeline.sweep()  # temporary folders of killed runs
+    with lifeline.temporary_folder("store") as tmp:
         st = UnitStore(store if store is not None else tmp)
         st.clean()
         todo = pending(units, st)

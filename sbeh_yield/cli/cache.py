@@ -12,7 +12,7 @@ def register(sub) -> None:
                                    "checked against its recorded digests on use and rebuilt if damaged.")
     what = p.add_mutually_exclusive_group()
     what.add_argument("--info", action="store_true", help="location, entries, size, damaged entries (default)")
-    what.add_argument("--clear", action="store_true", help="remove every cached entry")
+    what.add_argument("--clear", action="store_true", help="remove the entries this product recorded (nothing else)")
     p.add_argument("--json", action="store_true", help="print the information as JSON")
     p.set_defaults(func=run)
 
@@ -21,8 +21,8 @@ def run(args) -> int:
     from sbeh_yield.traffic import cache
 
     if args.clear:
-        where = cache.root()
-        n = cache.clear(where)
+        where = cache.current_root()
+        n = cache.clear(where)  # refuses a folder without this product's tag and manifest
         print(json.dumps({"root": str(where), "removed": n}) if args.json else f"removed {n} cache entries from {where}")
         return 0
     info = cache.info()

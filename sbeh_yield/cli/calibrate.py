@@ -59,7 +59,9 @@ def run(args) -> int:
         raise InputError(f"must be 1-64, got {args.starts}", field="--starts")
     if not 0 <= args.bootstrap <= 1000:
         raise InputError(f"must be 0-1000, got {args.bootstrap}", field="--bootstrap")
-    out = Path(args.out)
+    from sbeh_yield.output.reports import check_target
+
+    out = check_target(args.out, field="--out")
     if out.exists() and not out.is_dir():
         raise InputError("exists and is not a folder", file=out, field="--out")
     if args.observations is not None:

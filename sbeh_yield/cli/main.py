@@ -17,6 +17,7 @@ import signal
 import sys
 import threading
 
+from sbeh_yield import lifeline
 from sbeh_yield.errors import InputError
 
 #: The subcommands, each a module ``sbeh_yield.cli.<name>``.
@@ -67,6 +68,7 @@ def main(argv: list[str] | None = None) -> int:
     in_main = threading.current_thread() is threading.main_thread()
     previous = signal.signal(signal.SIGTERM, _terminate) if in_main else None  # pools, temp folders released
     try:
+        lifeline.sweep()  # temporary folders of killed runs
         return int(args.func(args) or 0)
     except InputError as err:
         print(f"sbeh-yield: error: {_as_flags(err)}", file=sys.stderr)

@@ -126,7 +126,7 @@ def run(args) -> int:
     if args.scheduler and args.engine != "dask":
         raise InputError("a scheduler address needs --engine dask", field="--scheduler")
     store = Path(args.store) if args.store else Path(args.out) / "units"
-    check_out(args.out, report_names(RunResult, not args.no_plots), store=store)
+    check_out(args.out, report_names(RunResult, not args.no_plots), store=store, source=args.scenario)
     result = run_scenario(args.scenario, seeds=args.seeds, design=args.design, drive=args.drive,
                           progress=progress, begin_s=args.begin_s, end_s=args.end_s,
                           day_types=args.day_types, engine=args.engine, workers=args.workers,

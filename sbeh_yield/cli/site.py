@@ -84,7 +84,7 @@ def run_costs(args) -> int:
         check_seed(args.seed, "--seed")
     if args.bumps is not None and not Path(args.bumps).is_file():
         raise InputError("file not found", file=args.bumps, field="--bumps")
-    check_out(args.out, ["bump_costs.parquet", "trip_costs.parquet"])
+    check_out(args.out, ["bump_costs.parquet", "trip_costs.parquet"], source=args.scenario)
     res = bump_costs(args.scenario, seed=args.seed, begin_s=args.begin_s, end_s=args.end_s,
                      drive=args.drive, design=args.design, bumps_file=args.bumps)
     prov = {**res.provenance, "unattributed": res.unattributed}
@@ -128,7 +128,7 @@ def run(args) -> int:
 
     _check(args)
     check_out(args.out, ["site_ranking.parquet", "site_candidates.parquet", "chosen_bumps.csv", "site_map.png",
-                         "report.html"])
+                         "report.html"], source=args.scenario)
 
     def progress(stage: str, t: float, n: int) -> None:
         if not args.quiet:

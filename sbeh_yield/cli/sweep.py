@@ -38,9 +38,11 @@ def register(sub) -> None:
 
 def run(args) -> int:
     from sbeh_yield.output.parquet import read_provenance, read_table, write_parquet
+    from sbeh_yield.output.reports import check_target, settle
     from sbeh_yield.studies import sweep as sw
 
     run_dir = Path(args.run_dir)
+    settle(run_dir)  # a half-committed --out is finished (or refused) before it is read
     path = run_dir / "axles.parquet"
     if not path.is_file():
         raise InputError("no axles.parquet (give a run's --out folder)", file=path)
@@ -57,7 +59,7 @@ def run(args) -> int:
                             load_resistance_ohm=_numbers(args.load_resistance_ohm, "--load-resistance-ohm"),
                             converter=converters, drives=(args.drive,), duration_s=duration)
     ranking = sw.rank_variants(table)
-    out = Path(args.out) if args.out else run_dir
+    out = check_target(args.out, field="--out") if args.out is not None else run_dir
     write_parquet(table, out / "sweep.parquet", provenance={"run": str(run_dir), "design": design}, table="sweep")
     shown = ranking.head(args.top)
     cols = ["gear_ratio", "load_resistance_ohm", "converter", "energy_delivered_wh_per_day", "clipped_share",

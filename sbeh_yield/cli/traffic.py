@@ -32,7 +32,7 @@ def run(args) -> int:
 
     sc = load_scenario(args.scenario)
     seed = check_seed(sc.seeds[0] if args.seed is None else args.seed, field="--seed")
-    check_out(args.out, ["crossings.parquet", "axles.parquet", "sumo.log"])
+    check_out(args.out, ["crossings.parquet", "axles.parquet", "sumo.log"], source=args.scenario)
     for name, v in (("--begin-s", args.begin_s), ("--end-s", args.end_s)):
         if v is not None and not (v >= 0 and v < float("inf")):
             raise InputError(f"must be a finite number >= 0, got {v}", field=name)

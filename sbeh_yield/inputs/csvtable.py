@@ -28,15 +28,19 @@ def is_comment(line: str) -> bool:
 
 
 def read_text(path: Path) -> str:
-    """A UTF-8 text file's content (a byte-order mark dropped); one-line errors naming the file."""
+    """A UTF-8 text file's content (a byte-order mark dropped); one-line errors naming the file
+    (and the line: bytes that are not UTF-8, a control character such as NUL)."""
+    from sbeh_yield.inputs.tomlio import control_character, utf8
+
     try:
-        return Path(path).read_text(encoding="utf-8-sig")
+        data = Path(path).read_bytes()
     except FileNotFoundError:
         raise InputError("file not found", file=path) from None
-    except UnicodeDecodeError:
-        raise InputError("not a UTF-8 text file", file=path) from None
     except OSError as err:
         raise InputError(f"cannot read ({err.strerror})", file=path) from None
+    text = utf8(data, path)
+    control_character(text, path)
+    return text
 
 
 def read_csv_table(path: str | Path) -> pd.DataFrame:

@@ -96,12 +96,9 @@ def read_trace(path: str | Path, signals: Sequence[str] | None = None, *, signal
     path = Path(path)
     if path.suffix.lower() in (".parquet", ".pq"):
         return _read_parquet(path, signals, signals_field)
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except FileNotFoundError:
-        raise InputError("file not found", file=path) from None
-    except (OSError, UnicodeDecodeError) as err:
-        raise InputError(f"cannot read ({err})", file=path) from None
+    from sbeh_yield.inputs.csvtable import read_text
+
+    text = read_text(path)
     numbered = [(i + 1, line) for i, line in enumerate(text.splitlines())
                 if line.strip() and not line.lstrip().startswith("#")]
     if not numbered:

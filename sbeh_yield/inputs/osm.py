@@ -506,7 +506,9 @@ def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand
     from sbeh_yield.inputs.csvtable import write_csv_table
     from sbeh_yield.inputs.scenario import load_scenario
 
-    extract, out = Path(extract).resolve(), Path(out).resolve()
+    from sbeh_yield.output.reports import check_target
+
+    extract, out = Path(extract).resolve(), check_target(out, field="--out").resolve()
     demand.check()
     if not extract.is_file():
         raise InputError("file not found", file=extract)

@@ -44,6 +44,7 @@ import xml.sax
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from sbeh_yield import lifeline
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import text_digest
 
@@ -148,7 +149,7 @@ def sumo_template() -> tuple[dict[str, OptionSpec], dict[str, str]]:
 
 def _saved_template(binary: Path) -> tuple[dict[str, OptionSpec], dict[str, str]]:
     """``sumo --save-template`` read into ``({name: OptionSpec}, {synonym or name: name})``."""
-    with tempfile.TemporaryDirectory(prefix="sbeh-sumocfg-") as tmp:
+    with lifeline.temporary_folder("sumocfg") as tmp:
         path = Path(tmp) / "template.xml"
         res = subprocess.run([str(binary), "--save-template", str(path)],
                              capture_output=True, text=True)
@@ -379,22 +380,24 @@ def config_bytes(options: dict[str, str]) -> bytes:
 def run_config(options: dict[str, str], cache_dir: Path | None = None) -> Path | None:
     """The cleaned configuration SUMO runs with (None if there is no option to give).
 
-    Content-addressed in the cache folder (the options are its whole content), so runs in
-    parallel share one file and nothing is written into the scenario folder; a cached file
-    whose bytes are not what the options make is written again.
+    A cache entry (:func:`sbeh_yield.traffic.cache.ensure`, kind ``sumocfg``) keyed by the
+    options (its whole content), so runs in parallel share one file and nothing is written into
+    the scenario folder; an entry whose bytes are not what the product recorded (an option added
+    by hand) is discarded and written again before SUMO reads it.
     """
     if not options:
         return None
     from sbeh_yield import sumo as installed
+    from sbeh_yield.traffic import cache
 
     text = "\n".join(f"{k}={v}" for k, v in sorted(options.items()))
-    path = (cache_dir or installed.cache_root()) / "sumocfg" / f"{text_digest(text)[:24]}.sumocfg"
-    try:
-        intact = path.read_bytes() == config_bytes(options)
-    except OSError:
-        intact = False
-    if not intact:
-        write_config(options, path)
+    base = Path(cache_dir) if cache_dir is not None else installed.cache_root()
+    key = text_digest(f"{cache.LAYOUT}\n{text}")[:24]
+    entry = cache.ensure(base / "sumocfg" / key, lambda tmp: write_config(options, tmp / "run.sumocfg") and None)
+    path = entry.path / "run.sumocfg"
+    if path.read_bytes() != config_bytes(options):  # pragma: no cover - a recorded entry of other bytes
+        raise InputError("the cached SUMO configuration differs from its options; run 'sbeh-yield cache --clear'",
+                         file=path)
     return path
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import re
 import tomllib
 from pathlib import Path
 from typing import Any, Iterable
@@ -10,18 +11,62 @@ from typing import Any, Iterable
 from sbeh_yield.errors import InputError
 
 
+#: Characters no input text may hold: C0 controls but tab, line feed and carriage return; DEL;
+#: C1 controls; Unicode line and paragraph separators (Python splits lines there, CSV readers do not).
+CONTROL = re.compile("[\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\u2028\u2029]")
+
+
+def utf8(data: bytes, path: str | Path, *, bom: bool = True) -> str:
+    """``data`` (the bytes of ``path``) as text; bytes that are not UTF-8 are one
+    :class:`InputError` naming the file, the line and the byte. ``bom``: drop a byte-order mark."""
+    try:
+        return data.decode("utf-8-sig" if bom else "utf-8")
+    except UnicodeDecodeError as err:
+        line = data[:err.start].count(b"\n") + 1
+        raise InputError(f"not UTF-8 text (byte 0x{data[err.start]:02x} on line {line}); save the file as UTF-8",
+                         file=path, field=f"line {line}") from None
+
+
+def control_character(text: str, path: str | Path, what: str = "") -> None:
+    """Refuse a control character in ``text`` (see :data:`CONTROL`): one :class:`InputError`
+    naming the file and the line (or ``what``)."""
+    m = CONTROL.search(text)
+    if m is not None:
+        line = text.count("\n", 0, m.start()) + 1
+        raise InputError(f"control character U+{ord(m.group()):04X} (ids and values must be printable text)",
+                         file=path, field=what or f"line {line}")
+
+
 def load_toml(path: str | Path) -> dict[str, Any]:
-    """Read a TOML file; a missing or malformed file is an :class:`InputError`."""
+    """Read a TOML file; a missing, unreadable, non-UTF-8 or malformed file, or a control
+    character in a key or string, is an :class:`InputError`."""
     path = Path(path)
     try:
-        with path.open("rb") as fh:
-            return tomllib.load(fh)
+        data = path.read_bytes()
     except FileNotFoundError:
         raise InputError("file not found", file=path) from None
-    except tomllib.TOMLDecodeError as err:
-        raise InputError(f"malformed TOML ({err})", file=path) from None
     except OSError as err:
         raise InputError(f"cannot read ({err.strerror})", file=path) from None
+    try:
+        table = tomllib.loads(utf8(data, path, bom=False))
+    except tomllib.TOMLDecodeError as err:
+        raise InputError(f"malformed TOML ({err})", file=path) from None
+    _no_control(table, path, "")
+    return table
+
+
+def _no_control(value: Any, path: Path, where: str) -> None:
+    """Refuse control characters (escaped ones: ``"\\u0000"``) in the keys and strings of a table."""
+    if isinstance(value, dict):
+        for k, v in value.items():
+            field = f"{where}.{k}" if where else str(k)
+            control_character(str(k).replace("\t", " "), path, field)
+            _no_control(v, path, field)
+    elif isinstance(value, list):
+        for i, v in enumerate(value):
+            _no_control(v, path, f"{where}[{i}]")
+    elif isinstance(value, str):
+        control_character(value, path, where)
 
 
 def check_keys(table: dict, allowed: Iterable[str], *, file: Path | str, where: str = "") -> None:

@@ -36,9 +36,12 @@ def folder_tables(out_dir: str | Path) -> tuple[dict[str, pd.DataFrame], dict]:
     ``daily.parquet`` must exist; the others are read when present. A column whose ``unit``
     metadata differs from the one expected is an :class:`InputError` naming file and column.
     """
+    from sbeh_yield.output.reports import settle
+
     out = Path(out_dir)
     if not out.is_dir():
         raise InputError("not a folder", file=out)
+    settle(out)  # a half-committed --out is finished (or refused) before it is read
     if not (out / "daily.parquet").is_file():
         raise InputError("no daily.parquet here: give the --out folder of a run or counts command", file=out)
     tables, provenance = {}, {}

@@ -40,10 +40,36 @@ PLOTS = ("daily_profile.png", "energy_by_class.png", "state_of_charge.png", "los
 
 # --- before the work ---------------------------------------------------------------------------
 
+def check_target(out: str | Path, *, source: str | Path | None = None, field: str = "out") -> Path:
+    """Refuse an output folder no report belongs in: ``""`` (it would be the current folder),
+    the file system's root, the home folder, or the input folder ``source`` itself (a scenario
+    folder: its reports would mix with its inputs). Returns ``Path(out)``."""
+    if str(out).strip() == "":
+        raise InputError("empty; name the output folder", field=field)
+    try:
+        where = Path(out).expanduser().resolve()
+        home = Path.home().resolve()
+    except (RuntimeError, OSError, KeyError):
+        where, home = Path(out).absolute(), None
+    if where == Path(where.anchor):
+        raise InputError(f"{out} is the file system's root; name a folder for the reports", field=field)
+    if home is not None and where == home:
+        raise InputError(f"{out} is your home folder; name a folder for the reports", field=field)
+    if source is not None:
+        try:
+            same = where == Path(source).resolve()
+        except (RuntimeError, OSError):
+            same = False
+        if same:
+            raise InputError(f"{out} is the input folder itself; name another folder for the reports", field=field)
+    return Path(out)
+
+
 def check_out(out: str | Path, names: Iterable[str], *, store: str | Path | None = None,
-              min_free_bytes: int = MIN_FREE_BYTES) -> Path:
-    """Check that ``out`` (and ``store``) can take the reports ``names``; raise a one-line InputError if not."""
-    out = Path(out)
+              min_free_bytes: int = MIN_FREE_BYTES, source: str | Path | None = None) -> Path:
+    """Check that ``out`` (and ``store``) can take the reports ``names`` (and is not a folder
+    :func:`check_target` refuses); raise a one-line InputError if not."""
+    out = check_target(out, source=source)
     _check_folder(out, "out")
     if store is not None:
         _check_folder(Path(store), "store")
@@ -115,14 +141,10 @@ def recover(out: Path) -> None:
     if not out.is_dir():
         return
     journal = out / JOURNAL
-    if journal.exists():
-        try:
-            plan = json.loads(journal.read_text())
-        except ValueError:
-            plan = None
-        if plan and not _pid_alive(int(plan.get("pid", 0))):
-            _move_all(out, out / plan["staging"], plan["files"], plan.get("manifest", {}))
-            journal.unlink(missing_ok=True)
+    plan = _journal(out)
+    if plan is not None and not _pid_alive(plan["pid"]) and (out / plan["staging"]).is_dir():
+        _move_all(out, out / plan["staging"], plan["files"], plan.get("manifest", {}))
+        journal.unlink(missing_ok=True)
     for p in out.iterdir():
         if p.name.startswith(STAGING_PREFIX):
             pid = _pid_of(p.name[len(STAGING_PREFIX):])
@@ -135,6 +157,44 @@ def recover(out: Path) -> None:
                     shutil.rmtree(p, ignore_errors=True)
                 else:
                     p.unlink(missing_ok=True)
+
+
+def _journal(out: Path) -> dict | None:
+    """The pending commit of ``out`` (``pid``, ``staging``, ``files``, ``manifest``), or None:
+    no journal, or one that cannot be read (left for :func:`settle` to refuse)."""
+    try:
+        plan = json.loads((out / JOURNAL).read_text())
+        plan["pid"] = int(plan.get("pid", 0))
+        if not (isinstance(plan["staging"], str) and isinstance(plan["files"], list)
+                and Path(plan["staging"]).name == plan["staging"] and plan["staging"].startswith(STAGING_PREFIX)):
+            return None
+        return plan
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+        return None
+
+
+def settle(out: str | Path) -> Path:
+    """Make ``out`` safe to read: a commit its writer left half done is finished (the writer is
+    dead and its staging folder is there), else refused: one :class:`InputError` line (a writer
+    still moving files, a journal that cannot be read or finished). Every reader of a run's
+    ``--out`` calls this first, so it never reads two runs' reports mixed."""
+    out = Path(out)
+    if not (out / JOURNAL).exists():
+        return out
+    plan = _journal(out)
+    if plan is not None and _pid_alive(plan["pid"]) and plan["pid"] != os.getpid():
+        raise InputError(f"a run (pid {plan['pid']}) is moving its reports into place; read them when it "
+                         "has finished", file=out / JOURNAL)
+    try:
+        recover(out)
+    except OSError as err:
+        raise InputError(f"the reports are half moved and cannot be completed here ({err.strerror}); "
+                         "run the command that wrote them again", file=out / JOURNAL) from None
+    if (out / JOURNAL).exists():
+        raise InputError("the reports are half moved and the rest of them is gone (the journal cannot be "
+                         "read or its staging folder is missing): they would mix two runs; run the command "
+                         "that wrote them again", file=out / JOURNAL)
+    return out
 
 
 def _pid_of(text: str) -> int | None:
@@ -191,7 +251,17 @@ def write_tables(tables: dict, out: str | Path, *, provenance: dict, units: dict
         _move_all(out, staging, names, manifest)
         (out / JOURNAL).unlink(missing_ok=True)
     finally:
-        shutil.rmtree(staging, ignore_errors=True)
+        plan = _journal(out)
+        mine = plan is not None and plan["pid"] == os.getpid() and plan["staging"] == staging.name
+        if mine:
+            try:  # interrupted while moving: finish the commit (renames only), never leave it half done
+                _move_all(out, staging, plan["files"], plan["manifest"])
+                (out / JOURNAL).unlink()
+                mine = False
+            except OSError:  # the next run (or reader) finishes it from the staging folder kept here
+                pass
+        if not mine:
+            shutil.rmtree(staging, ignore_errors=True)
     return [out / n for n in names]
 
 
@@ -260,4 +330,4 @@ def report_names(result_kind: Callable | type, plots: bool) -> list[str]:
     return names
 
 
-__all__ = ["check_out", "write_reports", "write_tables", "recover", "report_names", "MANIFEST"]
+__all__ = ["check_out", "check_target", "settle", "write_reports", "write_tables", "recover", "report_names", "MANIFEST"]

@@ -39,6 +39,7 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
+from sbeh_yield import lifeline
 from sbeh_yield.traffic import netprep
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.validate import check_period, check_seed
@@ -155,7 +156,7 @@ def simulate(scenario, prepared: netprep.Prepared, seed: int, *, begin_s: float 
     begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
                               scenario.end_s if end_s is None else end_s)
     classes = vehicles.load_vehicle_classes() if classes is None else classes
-    work = Path(tempfile.mkdtemp(prefix="sbeh-costs-"))
+    work = lifeline.mkdtemp("costs")
     try:
         out_file = work / "instant.xml"
         det_file = traffic.write_detectors(prepared.detectors, work / "det.add.xml", out_file)

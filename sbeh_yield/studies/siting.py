@@ -45,6 +45,7 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
+from sbeh_yield import lifeline
 from sbeh_yield import __version__
 from sbeh_yield.studies import costs
 from sbeh_yield.traffic import netprep
@@ -426,7 +427,7 @@ def site_scenario(scenario_dir, *, candidates: str | Path = "all", top: int = 5,
                          f"km/h, junction margin {junction_margin_m:g} m, lanes {max_lanes})",
                          field="candidates")
 
-    with tempfile.TemporaryDirectory(prefix="sbeh-site-") as tmp:
+    with lifeline.temporary_folder("site") as tmp:
         csv = write_bump_csv(chosen, Path(tmp) / "chosen_bumps.csv")
         sc_bumps = costs.with_bumps(sc, csv)
         chosen_designs = {b: designs[b] for b in chosen["bump_id"]}

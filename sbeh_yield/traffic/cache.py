@@ -8,6 +8,14 @@ truncated or edited file, or a missing or unreadable ``digests.json``, makes the
 :attr:`Entry.digest` (a SHA-256 over its file digests) names the content a run used, so a
 unit key that includes it changes whenever the content would.
 
+The cache keeps a **manifest of its own** (``<root>/.sbeh-yield-entries/<kind>/<key>.<digest>``,
+one empty file per entry, written before the entry is moved into place): an entry is used only
+when its digest is one the product recorded for it, so an entry whose files and ``digests.json``
+were both edited (a configuration given ``--summary-output /elsewhere.xml``) is discarded and
+rebuilt before SUMO reads it. :func:`clear` removes only recorded entries (their recorded files),
+and only in a folder holding this product's ``CACHEDIR.TAG`` and manifest; any other folder is
+refused.
+
 The **root** is ``$SBEH_YIELD_CACHE`` or ``~/.cache/sbeh-yield``. If it cannot be created or
 written (a read-only home or cache folder, no home at all) a folder under the system's
 temporary directory is used instead, with one warning per process.
@@ -31,11 +39,14 @@ from sbeh_yield.hashing import file_sha256, text_digest
 DIGESTS = "digests.json"
 #: Part of every entry's key: code writing another layout (older versions, other branches
 #: sharing ``~/.cache``) never meets these entries under the same name.
-LAYOUT = "verified-1"
+LAYOUT = "verified-2"
 #: Environment variable overriding the cache root.
 ENV = "SBEH_YIELD_CACHE"
-#: Kinds of entries (subfolders of the root); ``clear`` removes only these.
-KINDS = ("net", "routes")
+#: Kinds of entries (subfolders of the root): bump-split networks, remapped route and additional
+#: files, the cleaned SUMO configurations (:func:`sbeh_yield.inputs.sumocfg.run_config`).
+KINDS = ("net", "routes", "sumocfg")
+#: The manifest: one file ``<kind>/<key>.<entry digest>`` per entry this product built.
+RECORDS = ".sbeh-yield-entries"
 #: https://bford.info/cachedir/ : backup tools skip a folder holding this file.
 TAG_NAME = "CACHEDIR.TAG"
 TAG = "Signature: 8a477f597d28d172789f06886806bc55\n# sbeh-yield cache of prepared SUMO networks and routes\n"
@@ -112,6 +123,7 @@ def writable_reason(path: Path) -> str | None:
         tag = path / TAG_NAME
         if not tag.exists():
             tag.write_text(TAG)
+        (path / RECORDS).mkdir(exist_ok=True)
     except OSError as err:
         return err.strerror or type(err).__name__
     except RuntimeError as err:  # pragma: no cover - symlink loops on older Pythons
@@ -168,7 +180,27 @@ def damage(folder: Path) -> str | None:
             return f"{name} is unreadable ({err.strerror})"
         except (KeyError, TypeError):
             return f"{DIGESTS} is malformed"
+    if not _recorded(folder, _load(folder).digest):
+        return "its content is not what this product recorded for it"
     return None
+
+
+def _record_path(folder: Path, digest: str) -> Path:
+    """The manifest file of the entry ``<root>/<kind>/<key>`` with content ``digest``."""
+    folder = Path(folder)
+    return folder.parent.parent / RECORDS / folder.parent.name / f"{folder.name}.{digest}"
+
+
+def _recorded(folder: Path, digest: str) -> bool:
+    return _record_path(folder, digest).is_file()
+
+
+def _unrecord(folder: Path) -> None:
+    """Forget every digest recorded for the entry at ``folder``."""
+    records = Path(folder).parent.parent / RECORDS / Path(folder).parent.name
+    if records.is_dir():
+        for p in records.glob(f"{Path(folder).name}.*"):
+            p.unlink(missing_ok=True)
 
 
 def _load(folder: Path) -> Entry:
@@ -203,11 +235,15 @@ def ensure(folder: Path, build: Callable[[Path], dict | None]) -> Entry:
             return _load(folder)
         warn(f"damaged cache entry ({why}); removed and rebuilt", folder)
         _remove(folder)
+        _unrecord(folder)
     folder.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{folder.name}.", suffix=".part", dir=folder.parent))
     try:
         meta = build(tmp) or {}
         (tmp / DIGESTS).write_text(json.dumps(_record(tmp, meta), indent=1, sort_keys=True))
+        mark = _record_path(folder, _load(tmp).digest)  # recorded before it can be used
+        mark.parent.mkdir(parents=True, exist_ok=True)
+        mark.touch()
         try:
             os.rename(tmp, folder)
         except OSError:  # another process finished the same entry first: use theirs if sound
@@ -221,10 +257,23 @@ def ensure(folder: Path, build: Callable[[Path], dict | None]) -> Entry:
 
 # --- info and clear -----------------------------------------------------------------------------
 
+def current_root() -> Path:
+    """The cache folder a run would use now, found without creating or tagging anything: the
+    preferred folder if it exists and is writable, else the temporary fallback if it exists,
+    else the preferred one (not created yet)."""
+    want = preferred_root()
+    if want is not None and want.is_dir() and os.access(want, os.W_OK | os.X_OK):
+        return want
+    fallback = fallback_root()
+    if fallback.is_dir():
+        return fallback
+    return want if want is not None else fallback
+
+
 def info(where: Path | None = None) -> dict:
-    """Location (the one in use: see :func:`root`), entries per kind, their size [bytes] and the
-    damaged ones (or from an older version, without ``digests.json``) of the cache."""
-    base = Path(where) if where is not None else root()
+    """Location (see :func:`current_root`), entries per kind, their size [bytes] and the damaged
+    ones (edited, unrecorded, or from an older version) of the cache. Creates nothing."""
+    base = Path(where) if where is not None else current_root()
     out = {"root": str(base), "exists": base.is_dir(), "env": ENV, "kinds": {}}
     for kind in KINDS:
         entries = sorted(p for p in (base / kind).glob("*") if p.is_dir() and not p.name.startswith(".")) \
@@ -235,17 +284,91 @@ def info(where: Path | None = None) -> dict:
     return out
 
 
+def is_ours(base: Path) -> str | None:
+    """None if ``base`` is a cache folder this product made (its ``CACHEDIR.TAG`` and manifest
+    folder are there), else why not."""
+    tag = base / TAG_NAME
+    try:
+        ours = tag.is_file() and not tag.is_symlink() and "sbeh-yield" in tag.read_text(errors="replace")
+    except OSError:
+        ours = False
+    if not ours:
+        return f"no {TAG_NAME} of sbeh-yield"
+    records = base / RECORDS
+    if not records.is_dir() or records.is_symlink():
+        return f"no {RECORDS} manifest"
+    return None
+
+
 def clear(where: Path | None = None) -> int:
-    """Remove every entry (the ``net`` and ``routes`` folders), nothing else; returns how many."""
-    base = Path(where) if where is not None else root()
+    """Remove the entries this product recorded in its manifest (each entry's recorded files,
+    then its folder if empty) and its own leftovers (``.part`` builds, ``.damaged-`` entries);
+    nothing else. Returns how many entries were removed. A folder that is not this product's
+    cache (:func:`is_ours`) is refused with an :class:`~sbeh_yield.errors.InputError`."""
+    from sbeh_yield.errors import InputError
+
+    base = Path(where) if where is not None else current_root()
+    if not base.exists():
+        return 0
+    why = is_ours(base)
+    if why is not None:
+        raise InputError(f"not an sbeh-yield cache ({why}); nothing removed (set {ENV} to the cache "
+                         "folder, or remove the folder yourself)", file=base)
     n = 0
     for kind in KINDS:
+        records = base / RECORDS / kind
         folder = base / kind
-        if folder.is_dir() and not folder.is_symlink():
-            n += sum(1 for p in folder.iterdir() if not p.name.startswith(".") and p.is_dir())
-            shutil.rmtree(folder)
+        if records.is_dir() and folder.is_dir() and not folder.is_symlink():
+            keys = {p.name.split(".", 1)[0] for p in records.iterdir() if "." in p.name}
+            for key in sorted(keys):
+                entry = folder / key
+                if entry.is_dir() and not entry.is_symlink():
+                    n += _remove_recorded(entry)
+                _unrecord(entry)
+            for p in folder.iterdir():  # this product's leftovers: killed builds, damaged entries
+                mine = (p.name.startswith(".") and p.name.endswith(".part")
+                        and p.name[1:].split(".", 1)[0] in keys | _keys_like(p)) \
+                    or (p.name.startswith(".damaged-") and _keys_like(p))
+                if mine and p.is_dir() and not p.is_symlink():
+                    shutil.rmtree(p, ignore_errors=True)
+        _rmdir_empty(folder)
     return n
 
 
+def _keys_like(p: Path) -> set:
+    """The entry key in a leftover's name when it looks like one of this product's (hex)."""
+    name = p.name.removeprefix(".damaged-").lstrip(".")
+    head = name.split(".", 1)[0].split("-", 1)[0]
+    return {head} if len(head) >= 16 and all(c in "0123456789abcdef" for c in head) else set()
+
+
+def _remove_recorded(entry: Path) -> int:
+    """Delete the files ``digests.json`` lists (and itself) inside ``entry``, then empty folders;
+    1 if the entry folder is gone."""
+    try:
+        files = list(json.loads((entry / DIGESTS).read_text()).get("files", {}))
+    except (OSError, ValueError, AttributeError):
+        files = []
+    inside = entry.resolve()
+    for name in [*files, DIGESTS]:
+        p = entry / name
+        try:
+            if p.resolve().is_relative_to(inside) and p.resolve() != inside and (p.is_file() or p.is_symlink()):
+                p.unlink()
+        except OSError:
+            pass
+    for d in sorted((d for d in entry.rglob("*") if d.is_dir() and not d.is_symlink()), reverse=True):
+        _rmdir_empty(d)
+    _rmdir_empty(entry)
+    return 0 if entry.exists() else 1
+
+
+def _rmdir_empty(folder: Path) -> None:
+    try:
+        folder.rmdir()
+    except OSError:
+        pass
+
+
 __all__ = ["CacheWarning", "Entry", "ensure", "damage", "root", "preferred_root", "fallback_root",
-           "info", "clear", "DIGESTS", "ENV"]
+           "current_root", "info", "clear", "is_ours", "DIGESTS", "ENV", "RECORDS"]

@@ -342,7 +342,7 @@ def fork_session(session: _Session):
     recv, send = ctx.Pipe(duplex=False)
     sys.stdout.flush()
     sys.stderr.flush()  # the child flushes the buffers it inherits when it ends
-    proc = ctx.Process(target=_session_child, args=(send, session), daemon=True,
+    proc = ctx.Process(target=_session_child, args=(send, session, os.getpid()), daemon=True,
                        name="sbeh-yield-sumo")
     proc.start()
     send.close()
@@ -361,10 +361,13 @@ def fork_is_safe() -> bool:
             and not multiprocessing.current_process().daemon)
 
 
-def _session_child(conn, session: _Session) -> None:
+def _session_child(conn, session: _Session, parent_pid: int | None = None) -> None:
     """The forked SUMO: run the session, send each chunk's time and the result (or the error)."""
     import signal
 
+    from sbeh_yield import lifeline
+
+    lifeline.die_with_parent(os.getppid() if parent_pid is None else parent_pid)  # no orphan after a kill -9
     signal.signal(signal.SIGTERM, signal.SIG_DFL)  # the parent kills it; no Python handler
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C reaches the parent, which ends it
     try:

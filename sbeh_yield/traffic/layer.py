@@ -51,6 +51,7 @@ import pandas as pd
 import pyarrow as pa
 import pyarrow.compute as pc
 
+from sbeh_yield import lifeline
 from sbeh_yield.traffic import netprep
 from sbeh_yield.inputs.validate import check_period, check_seed
 
@@ -165,7 +166,7 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
     classes = vehicles.load_vehicle_classes() if classes is None else classes
     t0 = _time.perf_counter()
     prepared = netprep.prepare(scenario, cache_dir)
-    work = Path(tempfile.mkdtemp(prefix="sbeh-traffic-"))
+    work = lifeline.mkdtemp("traffic")
     try:
         out_file = work / "instant.xml"
         det_file = write_detectors(prepared.detectors, work / "detectors.add.xml", out_file,
