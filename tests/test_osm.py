@@ -232,3 +232,79 @@ def test_bad_hersfeld_from_extract_to_report(tmp_path):
     crossings = pd.read_parquet(reports / "crossings.parquet")
     assert len(crossings) > 0 and set(crossings["bump_id"]) <= set(bumps["bump_id"])
     assert (reports / "network_map.png").read_bytes()[:4] == b"\x89PNG"
+
+
+# --- every traffic_calming kind on 20, 30 and 50 km/h roads (issue 25) ------------------------------
+
+def write_calming_extract(path: Path, kinds: list[str], limits_kmh=(20, 30, 50)) -> Path:
+    """Three parallel two-way residential streets 200 m apart, ``maxspeed`` 20, 30 and 50 km/h,
+    joined at both ends, each with every kind of ``kinds`` 70 m apart along it."""
+    nodes, ways, nid = [], [], 1000
+    length_m = 70.0 * (len(kinds) + 1)
+    ends = []
+    for r, limit in enumerate(limits_kmh):
+        y = 200.0 * r
+        refs = []
+        start = nid
+        nodes.append((nid, *_lonlat(0.0, y), {}))
+        refs.append(nid)
+        nid += 1
+        for k, kind in enumerate(kinds):
+            nodes.append((nid, *_lonlat(70.0 * (k + 1), y), {"traffic_calming": kind}))
+            refs.append(nid)
+            nid += 1
+        nodes.append((nid, *_lonlat(length_m, y), {}))
+        refs.append(nid)
+        ends.append((start, nid))
+        nid += 1
+        ways.append((2000 + r, refs, {"highway": "residential", "maxspeed": str(limit)}))
+    for side in (0, 1):  # cross streets at both ends (50 km/h, no devices)
+        ways.append((2100 + side, [e[side] for e in ends], {"highway": "residential", "maxspeed": "50"}))
+
+    def tags(t):
+        return "".join(f'<tag k="{k}" v="{v}"/>' for k, v in t.items())
+
+    text = ['<?xml version="1.0" encoding="UTF-8"?>\n<osm version="0.6" generator="test">']
+    text += [f'<node id="{n}" lat="{lat:.7f}" lon="{lon:.7f}" version="1">{tags(t)}</node>'
+             for n, lon, lat, t in nodes]
+    text += [f'<way id="{w}" version="1">' + "".join(f'<nd ref="{r}"/>' for r in refs) + tags(t) + "</way>"
+             for w, refs, t in ways]
+    path.write_text("\n".join(text) + "\n</osm>\n", encoding="utf-8")
+    return path
+
+
+def test_every_calming_kind_on_slow_roads_builds_capped(tmp_path):
+    """A device's default crossing speed never exceeds its road's limit (a 40 km/h table on a
+    20 or 30 km/h street was refused by the product's own loader): every kind on 20, 30 and
+    50 km/h streets builds, each bump at min(default, limit)."""
+    speeds = osm.load_crossing_speeds()
+    extract = write_calming_extract(tmp_path / "calming.osm", sorted(speeds))
+    res = osm.build_scenario(extract, tmp_path / "s", osm.Demand(hours=0.05, vehicles_per_hour=300, seed=2))
+    sc = load_scenario(res.dir)
+    devices = {d.osm_id: d for d in osm.read_devices(extract)}
+    import sumolib
+
+    net = sumolib.net.readNet(str(res.dir / "net.xml"))
+    seen = set()
+    for row in sc.bumps.itertuples():
+        kind = devices[row.osm_id].kind
+        limit_kmh = max(lane.getSpeed() for lane in net.getEdge(row.edge).getLanes()) * 3.6
+        want = min(speeds[kind], limit_kmh)
+        assert row.crossing_speed_kmh == pytest.approx(want, abs=0.1), (row.bump_id, limit_kmh)
+        assert row.crossing_speed_kmh / 3.6 <= limit_kmh / 3.6 + 0.01
+        seen.add((kind, round(limit_kmh)))
+    assert seen == {(k, v) for k in speeds for v in (20, 30, 50)}
+    assert any(r.crossing_speed_kmh < speeds["table"] for r in sc.bumps.itertuples()
+               if devices[r.osm_id].kind == "table")
+
+
+def test_a_build_error_names_the_final_folder_not_the_temporary_one(tmp_path):
+    extract = write_calming_extract(tmp_path / "calming.osm", ["bump", "hump", "table", "bump", "hump", "table"],
+                                    limits_kmh=(30, 50))
+    out = tmp_path / "s"
+    with pytest.raises(InputError) as err:
+        osm.build_scenario(extract, out, osm.Demand(hours=0.05, vehicles_per_hour=300),
+                           design="no-such-design")
+    text = str(err.value)
+    assert ".part" not in text and str(out / "bumps.csv") in text and "\n" not in text, text
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["calming.osm"]

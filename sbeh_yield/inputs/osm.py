@@ -395,6 +395,22 @@ def _against(lane, pos_m: float, heading: tuple[float, float] | None) -> bool:
     return (b[0] - a[0]) * heading[0] + (b[1] - a[1]) * heading[1] < 0
 
 
+def capped_speed_kmh(default_kmh: float, edge) -> float:
+    """A device's default crossing speed [km/h], at most the slowest car lane's speed limit of
+    ``edge`` (drivers do not cross a 40 km/h table faster than the 30 km/h road's limit), rounded
+    to 0.1 km/h no higher than the limit allows (SUMO stores 30 km/h as 8.33 m/s)."""
+    from sbeh_yield.inputs.scenario import SPEED_LIMIT_SLACK_MPS
+
+    lanes = _car_lanes(edge) or list(edge.getLanes())
+    limit_mps = min(lane.getSpeed() for lane in lanes)
+    if default_kmh / 3.6 <= limit_mps + SPEED_LIMIT_SLACK_MPS:
+        return float(default_kmh)
+    cap = round(limit_mps * 3.6, 1)
+    if cap / 3.6 > limit_mps + SPEED_LIMIT_SLACK_MPS:
+        cap = math.floor(limit_mps * 36.0) / 10.0
+    return cap
+
+
 def place_devices(devices: list[Device], net, speeds: dict[str, float], extract: Path, *,
                   tolerance_m: float = TOLERANCE_M, design: str = DEFAULT_DESIGN
                   ) -> tuple[pd.DataFrame, list[tuple[str, str]]]:
@@ -446,7 +462,8 @@ def place_devices(devices: list[Device], net, speeds: dict[str, float], extract:
             num = dev.osm_id.split("/", 1)[1]
             rows.append({"bump_id": f"{dev.kind}-{num}" + (f"@{edge_id}" if len(best) > 1 else ""),
                          "edge": edge_id, "pos_m": round(pos, 3), "lanes": "all",
-                         "design": design, "crossing_speed_kmh": speeds[dev.kind],
+                         "design": design,
+                         "crossing_speed_kmh": capped_speed_kmh(speeds[dev.kind], net.getEdge(edge_id)),
                          "osm_id": dev.osm_id})
     cols = ["bump_id", "edge", "pos_m", "lanes", "design", "crossing_speed_kmh", "osm_id"]
     import pandas as pd
@@ -480,6 +497,16 @@ def _write_config(folder: Path, demand: Demand) -> Path:
                          "additional-files": "vtypes.add.xml", "begin": "0",
                          "end": repr(demand.hours * 3600.0), "seed": str(demand.seed)},
                         folder / "osm.sumocfg")
+
+
+def _final(file: str | None, tmp: Path, out: Path) -> str | None:
+    """``file`` with the temporary build folder ``tmp`` replaced by the final folder ``out``."""
+    if file is None:
+        return None
+    try:
+        return str(out / Path(file).resolve().relative_to(tmp.resolve()))
+    except ValueError:
+        return file.replace(str(tmp), str(out))
 
 
 def _usual_permissions(folder: Path) -> None:
@@ -559,6 +586,9 @@ def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand
         if out.exists():
             out.rmdir()
         os.replace(tmp, out)
+    except InputError as err:  # named as the folder would be, never the temporary one (gone by now)
+        raise InputError(err.detail.replace(str(tmp), str(out)), file=_final(err.file, tmp, out),
+                         field=err.field) from None
     finally:
         if tmp.exists():
             shutil.rmtree(tmp, ignore_errors=True)
