@@ -23,7 +23,7 @@ def utf8(data: bytes, path: str | Path, *, bom: bool = True) -> str:
         return data.decode("utf-8-sig" if bom else "utf-8")
     except UnicodeDecodeError as err:
         line = data[:err.start].count(b"\n") + 1
-        raise InputError(f"not UTF-8 text (byte 0x{data[err.start]:02x} on line {line}); save the file as UTF-8",
+        raise InputError(f"not UTF-8 text (byte 0x{data[err.start]:02x}); save the file as UTF-8",
                          file=path, field=f"line {line}") from None
 
 

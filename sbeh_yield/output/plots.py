@@ -21,6 +21,18 @@ CLASS_ORDER = ["passenger_car", "suv", "van", "motorcycle", "bus", "coach", "rig
                "articulated_truck", "emergency"]
 MAX_LINES = 8
 DPI = 120
+#: Longest id drawn whole in a plot [characters]: longer ones end in "..." (the tables and the
+#: report's text keep every id whole). 40 characters fit a legend column of a 9-inch figure.
+LABEL_CHARS = 40
+
+
+def plain(text, limit: int = LABEL_CHARS) -> str:
+    """``text`` as a plot draws it: at most ``limit`` characters (a longer one cut, ending in
+    an ellipsis) and literally (``$`` escaped: no mathtext)."""
+    text = str(text)
+    if len(text) > limit:
+        text = text[:limit - 1] + "\u2026"
+    return text.replace("$", r"\$")
 
 
 def _save(fig: Figure, path: str | Path) -> Path:
@@ -64,7 +76,7 @@ def plot_daily_profile(hourly: pd.DataFrame, path: str | Path, *,
         stats = pd.DataFrame({"mean": g.mean(), "p10": g.quantile(0.1), "p90": g.quantile(0.9)})
         stats = stats.reindex(range(24))
         x = stats.index.to_numpy() + 0.5
-        (line,) = ax.plot(x, stats["mean"], marker="o", ms=3, label=str(bump))
+        (line,) = ax.plot(x, stats["mean"], marker="o", ms=3, label=plain(bump))
         if samples > 1:
             ax.fill_between(x, stats["p10"], stats["p90"], color=line.get_color(), alpha=0.15,
                             linewidth=0)
@@ -116,7 +128,7 @@ def plot_energy_by_class(class_budget: pd.DataFrame, path: str | Path, *,
             left += v
         for yi, total in zip(y, left):
             ax.text(total, yi, f" {total:.3g}", va="center", fontsize="small")
-        ax.set_yticks(y, [str(b) for b in table.index])
+        ax.set_yticks(y, [plain(b) for b in table.index])
         ax.set_xlim(0, left.max() * 1.12 if left.max() > 0 else 1)
         ax.legend(title="vehicle class", fontsize="small", loc="lower right")
     what = {"energy_wh": "at the generator", "energy_load_wh": "to the load",
@@ -153,7 +165,7 @@ def plot_soc(soc: pd.DataFrame, path: str | Path, *, seed: int | None = None) ->
         shown = [b for b in bumps if b in set(_top_bumps(-mean_soc, MAX_LINES))]
         for bump in shown:
             g = d[d["bump_id"] == bump]
-            label = f"{bump}: {g['verdict'].iloc[0]} ({g['capacity_wh'].iloc[0]:.3g} Wh)"
+            label = f"{plain(bump)}: {g['verdict'].iloc[0]} ({g['capacity_wh'].iloc[0]:.3g} Wh)"
             ax.plot(g["time_h"] / 24.0, 100.0 * g["soc"], lw=1.0, label=label)
         more = f", {len(shown)} of {len(bumps)} bumps" if len(shown) < len(bumps) else ""
         ax.set_title(f"{dev}{more}", fontsize="medium")
@@ -192,7 +204,7 @@ def plot_network_map(net_file: str | Path, bumps: pd.DataFrame, energy_wh_per_da
         xs.append(x)
         ys.append(y)
         values.append(float(energy_wh_per_day.get(row.bump_id, 0.0)))
-        labels.append(str(row.bump_id))
+        labels.append(plain(row.bump_id))
     fig = Figure(figsize=(8, 7), layout="constrained")
     ax = fig.add_subplot()
     ax.add_collection(LineCollection(segments, colors="0.6", linewidths=1.0))

@@ -16,6 +16,7 @@ from matplotlib.figure import Figure
 from sbeh_yield.budgets.losses import LOSS_TERMS, waterfall_steps
 from sbeh_yield.errors import InputError
 from sbeh_yield.output.parquet import atomic_path
+from sbeh_yield.output.plots import plain
 
 DPI = 120
 _LABELS = {
@@ -65,7 +66,7 @@ def plot_loss_waterfall(losses: pd.DataFrame, path: str | Path, *, bump_id: str 
                     xytext=(0, 2), textcoords="offset points")
     ax.set_xticks(x, [_LABELS.get(s, s) for s in steps["stage"]], fontsize=7)
     ax.set_ylabel("energy per day [Wh/d]")
-    where = f"bump {bump_id}" if bump_id is not None else f"all {losses['bump_id'].nunique()} bumps"
+    where = f"bump {plain(bump_id)}" if bump_id is not None else f"all {losses['bump_id'].nunique()} bumps"
     ax.set_title(f"Loss waterfall, {where}, device {dev}: mean day over "
                  f"{losses.groupby(['seed', 'day']).ngroups} seed-day(s)")
     ax.set_ylim(0, max(resource, 1e-12) * 1.15)
@@ -95,7 +96,7 @@ def plot_month_hour(table: pd.DataFrame, path: str | Path, *, bump_id: str | Non
                                  "Oct", "Nov", "Dec"])
     ax.set_xlabel("hour of the day [h]")
     fig.colorbar(im, ax=ax, label=f"{energy} per hour, average day of the month [Wh]")
-    where = f"bump {bump_id}" if bump_id is not None else f"all {table['bump_id'].nunique()} bumps"
+    where = f"bump {plain(bump_id)}" if bump_id is not None else f"all {table['bump_id'].nunique()} bumps"
     ax.set_title(f"Month-by-hour energy, {where}")
     return _save(fig, path)
 

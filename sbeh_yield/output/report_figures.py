@@ -15,15 +15,10 @@ import pandas as pd
 from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
-from sbeh_yield.output.plots import CLASS_ORDER
+from sbeh_yield.output.plots import CLASS_ORDER, plain
 
 DPI = 100
 METRES_PER_DEG_LAT = 111_320.0  # mean length of a degree of latitude [m] (spherical Earth, R = 6378 km)
-
-
-def plain(text) -> str:
-    """``text`` as matplotlib draws it literally (``$`` escaped, no mathtext)."""
-    return str(text).replace("$", r"\$")
 
 
 def png_bytes(fig: Figure) -> bytes:

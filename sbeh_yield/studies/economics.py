@@ -381,12 +381,15 @@ def read_monthly_irradiation(path: str | Path) -> pd.DataFrame:
     ``month`` 1-12, each once; ``irradiation_kwh_per_m2_day`` the mean daily irradiation in the
     panel's plane [kWh/m^2/d], > 0 (e.g. from PVGIS or a local met service).
     """
+    import io
+
+    from sbeh_yield.inputs.csvtable import read_text
+
     path = Path(path)
+    text = read_text(path)  # missing, not UTF-8, a control character: one line naming the line
     try:
-        df = pd.read_csv(path, comment="#")
-    except FileNotFoundError:
-        raise InputError("file not found", file=path) from None
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
+        df = pd.read_csv(io.StringIO(text), comment="#")
+    except (pd.errors.ParserError, pd.errors.EmptyDataError) as err:
         raise InputError(f"not a CSV table ({err})", file=path) from None
     for col in ("month", "irradiation_kwh_per_m2_day"):
         if col not in df.columns:

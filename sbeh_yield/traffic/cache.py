@@ -87,16 +87,30 @@ def root(preferred: Path | None = None) -> Path:
     return _usable_root(None if want is None else str(want))
 
 
+#: Set by the process that warned about an unusable cache folder (``{wanted: fallback}``, JSON):
+#: its workers (pool, Dask-local, which inherit the environment) use the same fallback without
+#: warning again, so a run says it once, not once per process.
+NOTED_ENV = "SBEH_YIELD_CACHE_FALLBACK_NOTED"
+
+
 @functools.lru_cache(maxsize=16)
 def _usable_root(want: str | None) -> Path:
     reason = "no home folder" if want is None else writable_reason(Path(want))
     if reason is None:
         return Path(want)
+    try:
+        noted = json.loads(os.environ.get(NOTED_ENV, "{}"))
+    except ValueError:
+        noted = {}
+    known = noted.get(want or "") if isinstance(noted, dict) else None
+    if isinstance(known, str) and writable_reason(Path(known)) is None and _private(Path(known)):
+        return Path(known)  # the run's parent process said it already
     fallback = fallback_root()
     if writable_reason(fallback) is not None or not _private(fallback):
         fallback = Path(tempfile.mkdtemp(prefix="sbeh-yield-cache-"))
     warn(f"cannot use the cache folder {want or '~/.cache/sbeh-yield'} ({reason}); "
          f"using {fallback} (set {ENV} to choose another)")
+    os.environ[NOTED_ENV] = json.dumps({**(noted if isinstance(noted, dict) else {}), want or "": str(fallback)})
     return fallback
 
 
