@@ -74,7 +74,8 @@ def temporary_folder(kind: str, dir: str | Path | None = None) -> Iterator[str]:
 
 
 def alive(pid: int) -> bool:
-    """Whether a process ``pid`` exists (one of another user's counts as alive)."""
+    """Whether a process ``pid`` exists (one of another user's counts as alive; a zombie, dead
+    but not yet reaped by an init that does not reap, as in many containers, does not)."""
     if pid <= 0:
         return False
     try:
@@ -83,7 +84,11 @@ def alive(pid: int) -> bool:
         return False
     except PermissionError:
         return True
-    return True
+    try:
+        state = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[0]
+    except (OSError, IndexError):
+        return True
+    return state not in ("Z", "X")
 
 
 def sweep(where: str | Path | None = None) -> list[Path]:

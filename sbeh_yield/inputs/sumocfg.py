@@ -120,31 +120,27 @@ class SumoConfig:
 def sumo_template() -> tuple[dict[str, OptionSpec], dict[str, str]]:
     """Every option of the installed ``sumo`` (``sumo --save-template``) and its synonyms.
 
-    Returns ``({name: OptionSpec}, {synonym or name: name})``. Kept in the cache folder as
-    JSON, keyed by the binary's path, size and modification time (0.05 s a run otherwise).
+    Returns ``({name: OptionSpec}, {synonym or name: name})``. Kept in the cache folder (an
+    entry of kind ``template``: :func:`sbeh_yield.traffic.cache.ensure`, checked against the
+    digest the product recorded), keyed by the binary's path, size and modification time (0.05 s
+    a run otherwise).
     """
     from sbeh_yield import sumo as installed
     from sbeh_yield.hashing import text_digest
+    from sbeh_yield.traffic import cache
 
     installed.sumo_home()
     binary = Path(installed.sumo_binary("sumo"))
     st = binary.stat()
-    kept = installed.cache_root() / (
-        f"sumo-template-{text_digest(f'{binary.resolve()}|{st.st_size}|{st.st_mtime_ns}')[:16]}.json")
-    try:
-        specs_raw, names = json.loads(kept.read_text())
-        return {k: OptionSpec(k, *v) for k, v in specs_raw.items()}, names
-    except (OSError, ValueError, TypeError):
-        pass
-    specs, names = _saved_template(binary)
-    try:
-        from sbeh_yield.output.parquet import atomic_path
+    key = text_digest(f"{cache.LAYOUT}|{binary.resolve()}|{st.st_size}|{st.st_mtime_ns}")[:24]
 
-        with atomic_path(kept) as tmp:
-            tmp.write_text(json.dumps([{k: [v.type, v.section] for k, v in specs.items()}, names]))
-    except OSError:  # the cache is only a shortcut
-        pass
-    return specs, names
+    def build(tmp: Path) -> None:
+        specs, names = _saved_template(binary)
+        (tmp / "template.json").write_text(json.dumps([{k: [v.type, v.section] for k, v in specs.items()}, names]))
+
+    entry = cache.ensure(installed.cache_root() / "template" / key, build)
+    specs_raw, names = json.loads((entry.path / "template.json").read_text())
+    return {k: OptionSpec(k, *v) for k, v in specs_raw.items()}, names
 
 
 def _saved_template(binary: Path) -> tuple[dict[str, OptionSpec], dict[str, str]]:

@@ -127,13 +127,9 @@ def _manifest(out: Path) -> dict:
 # --- the leftovers of earlier runs --------------------------------------------------------------
 
 def _pid_alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
+    from sbeh_yield.lifeline import alive
+
+    return alive(pid)
 
 
 def recover(out: Path) -> None:

@@ -43,8 +43,9 @@ LAYOUT = "verified-2"
 #: Environment variable overriding the cache root.
 ENV = "SBEH_YIELD_CACHE"
 #: Kinds of entries (subfolders of the root): bump-split networks, remapped route and additional
-#: files, the cleaned SUMO configurations (:func:`sbeh_yield.inputs.sumocfg.run_config`).
-KINDS = ("net", "routes", "sumocfg")
+#: files, the cleaned SUMO configurations (:func:`sbeh_yield.inputs.sumocfg.run_config`), the
+#: installed SUMO's option template (:func:`sbeh_yield.inputs.sumocfg.sumo_template`).
+KINDS = ("net", "routes", "sumocfg", "template")
 #: The manifest: one file ``<kind>/<key>.<entry digest>`` per entry this product built.
 RECORDS = ".sbeh-yield-entries"
 #: https://bford.info/cachedir/ : backup tools skip a folder holding this file.
