@@ -211,12 +211,14 @@ def _env(tmp_path: Path, **extra) -> dict:
 
 
 @pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
-def test_kill_9_of_a_pooled_run_leaves_no_process_and_no_folder(tmp_path):
+@pytest.mark.parametrize("engine", ["local", pytest.param("dask", marks=pytest.mark.skipif(
+    __import__("importlib").util.find_spec("distributed") is None, reason="no Dask"))])
+def test_kill_9_of_a_pooled_run_leaves_no_process_and_no_folder(tmp_path, engine):
     road = make_road(tmp_path / "road", vph=1200, end_s=900, sim_end_s=900)
     env = _env(tmp_path, SBEH_YIELD_CACHE=str(tmp_path / "cache"))
     tmp = Path(env["TMPDIR"])
     proc = subprocess.Popen([sys.executable, "-m", "sbeh_yield", "run", str(road), "--out", str(tmp_path / "out"),
-                             "--workers", "2", "--seeds", "2", "--no-plots", "-q"], env=env,
+                             "--workers", "2", "--seeds", "2", "--no-plots", "-q", "--engine", engine], env=env,
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
     try:
         deadline = time.monotonic() + 240
