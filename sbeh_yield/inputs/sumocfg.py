@@ -37,7 +37,6 @@ import gzip
 import json
 import os
 import subprocess
-import tempfile
 import warnings
 import xml.etree.ElementTree as ET
 import xml.sax
@@ -386,7 +385,8 @@ def run_config(options: dict[str, str], cache_dir: Path | None = None) -> Path |
     from sbeh_yield import sumo as installed
     from sbeh_yield.traffic import cache
 
-    text = "\n".join(f"{k}={v}" for k, v in sorted(options.items()))
+    options = dict(sorted(options.items()))  # one order, one file
+    text = "\n".join(f"{k}={v}" for k, v in options.items())
     base = Path(cache_dir) if cache_dir is not None else installed.cache_root()
     key = text_digest(f"{cache.LAYOUT}\n{text}")[:24]
     entry = cache.ensure(base / "sumocfg" / key, lambda tmp: write_config(options, tmp / "run.sumocfg") and None)

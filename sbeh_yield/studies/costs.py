@@ -29,7 +29,6 @@ from __future__ import annotations
 import math
 import re
 import shutil
-import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field, replace
 from functools import lru_cache

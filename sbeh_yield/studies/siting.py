@@ -37,7 +37,6 @@ simulate a whole day for daily figures that include the daily traffic profile.
 from __future__ import annotations
 
 import math
-import tempfile
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Callable

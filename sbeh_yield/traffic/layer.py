@@ -39,7 +39,6 @@ import html
 import math
 import pickle
 import shutil
-import tempfile
 import time as _time
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
