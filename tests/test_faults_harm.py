@@ -27,7 +27,7 @@ from sbeh_yield.cli.main import main
 from sbeh_yield.output.parquet import read_provenance
 from sbeh_yield.output.reports import JOURNAL, MANIFEST, STAGING_PREFIX
 from sbeh_yield.paths import data_dir, repo_dir
-from sbeh_yield.traffic import cache
+from sbeh_yield import cache
 from traffic_fixtures import make_road
 
 SAMPLE_COUNTS = data_dir() / "counts" / "sample_counts.csv"

@@ -27,13 +27,15 @@ import socket
 import sys
 import threading
 import time
-from typing import Callable, Iterator
+from typing import TYPE_CHECKING, Callable, Iterator
 
 from sbeh_yield import lifeline
-from sbeh_yield.batch.units import Unit
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import code_digest
 from sbeh_yield.inputs.validate import check_workers
+
+if TYPE_CHECKING:  # pragma: no cover
+    from sbeh_yield.batch.units import Unit  # annotations only: the CLI's parser takes ENGINES from here
 
 ENGINES = ("local", "dask")
 
@@ -189,7 +191,7 @@ class LocalEngine:
             yield _run_here
             return
         import multiprocessing
-        from concurrent.futures import ProcessPoolExecutor  # 0.03 s: only for a pool
+        from concurrent.futures import ProcessPoolExecutor  # only for a pool
 
         n = self.size(n_units)
         pool = ProcessPoolExecutor(max_workers=n, mp_context=multiprocessing.get_context("spawn"),

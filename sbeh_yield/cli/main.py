@@ -21,7 +21,7 @@ from sbeh_yield import lifeline
 from sbeh_yield.errors import InputError
 
 #: The subcommands, each a module ``sbeh_yield.cli.<name>``.
-COMMANDS = ("run", "crossing", "traffic", "counts", "site", "sweep", "report", "osm", "calibrate", "cache", "validate")
+COMMANDS = ("run", "crossing", "traffic", "counts", "site", "costs", "sweep", "report", "osm", "calibrate", "cache", "validate")
 #: Python parameter -> command-line flag, for errors raised by library code.
 FLAGS = {name: "--" + name.replace("_", "-") for name in (
     "drive", "seeds", "seed", "begin_s", "end_s", "workers", "scheduler", "engine", "design", "day_types",
@@ -93,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def command_line() -> None:
     """The ``sbeh-yield`` program: :func:`main`, then exit without the interpreter's last garbage
-    collections over every object pandas, numba and SUMO made (0.2 s of a run's exit, measured;
+    collections over every object pandas, numba and SUMO made (measured in benchmarks/README.md;
     everything is written and closed by then, and ``atexit`` work still runs). Not in :func:`main`,
     which tests and notebooks call: there frozen garbage would never be freed."""
     code = main()

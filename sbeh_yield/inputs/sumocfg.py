@@ -43,9 +43,11 @@ import xml.sax
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from sbeh_yield import lifeline
+from sbeh_yield import cache, lifeline
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import text_digest
+from sbeh_yield import sumo as installed
+from sbeh_yield.io import atomic_path
 
 
 class SumoConfigWarning(UserWarning):
@@ -120,13 +122,10 @@ def sumo_template() -> tuple[dict[str, OptionSpec], dict[str, str]]:
     """Every option of the installed ``sumo`` (``sumo --save-template``) and its synonyms.
 
     Returns ``({name: OptionSpec}, {synonym or name: name})``. Kept in the cache folder (an
-    entry of kind ``template``: :func:`sbeh_yield.traffic.cache.ensure`, checked against the
+    entry of kind ``template``: :func:`sbeh_yield.cache.ensure`, checked against the
     digest the product recorded), keyed by the binary's path, size and modification time (0.05 s
     a run otherwise).
     """
-    from sbeh_yield import sumo as installed
-    from sbeh_yield.hashing import text_digest
-    from sbeh_yield.traffic import cache
 
     installed.sumo_home()
     binary = Path(installed.sumo_binary("sumo"))
@@ -351,8 +350,6 @@ def write_config(options: dict[str, str], path: str | Path) -> Path:
 
     Written atomically; empty sections are left out (SUMO would read one as an option).
     """
-    from sbeh_yield.output.parquet import atomic_path
-
     path = Path(path)
     with atomic_path(path) as tmp:
         tmp.write_bytes(config_bytes(options))
@@ -375,15 +372,13 @@ def config_bytes(options: dict[str, str]) -> bytes:
 def run_config(options: dict[str, str], cache_dir: Path | None = None) -> Path | None:
     """The cleaned configuration SUMO runs with (None if there is no option to give).
 
-    A cache entry (:func:`sbeh_yield.traffic.cache.ensure`, kind ``sumocfg``) keyed by the
+    A cache entry (:func:`sbeh_yield.cache.ensure`, kind ``sumocfg``) keyed by the
     options (its whole content), so runs in parallel share one file and nothing is written into
     the scenario folder; an entry whose bytes are not what the product recorded (an option added
     by hand) is discarded and written again before SUMO reads it.
     """
     if not options:
         return None
-    from sbeh_yield import sumo as installed
-    from sbeh_yield.traffic import cache
 
     options = dict(sorted(options.items()))  # one order, one file
     text = "\n".join(f"{k}={v}" for k, v in options.items())

@@ -18,19 +18,15 @@ Time base: SUMO's instant loops and FCD; SUMO's E1 loops report the same entry o
 (tested). Counts per (bump, lane) equal an E1 loop's ``nVehEntered`` at the same place.
 
 The records are parsed incrementally while SUMO runs (:func:`parse_records`: vectorized over
-the bytes, quote positions and Arrow casts, 0.06 s for a day's 9 MB where a regular
-expression took 0.3 s). Finished crossings go to a scratch file; the tables are built once,
+the bytes, quote positions and Arrow casts, several times faster than a regular expression:
+benchmarks/README.md). Finished crossings go to a scratch file; the tables are built once,
 after SUMO has closed and its freed heap has gone back to the system, so the peak memory does
 not grow with the period. Where the caller asks for it (``fork_sumo``), libsumo steps in a
 forked child and this process parses on the other core meanwhile
 (:func:`sbeh_yield.traffic.driver.run_sumo`).
 
-Speed (``benchmarks/traffic.py``, the district scenario, 2-core VM): a day takes 1.035 of the
-plain ``sumo`` binary's instructions, less than the binary writing the same instant loops
-(1.054: SUMO's XML writer, about 31,000 instructions a record, 65,000 records a day; its CSV
-writer costs more, and 1.28's Parquet output into the one shared file keeps one detector's
-rows). Wall times on that VM: 1.07-1.20 of plain SUMO, libsumo's own being a few % above the
-binary's. The layer's own work is about 0.1 s a day beside the parsing (0.4 s a day).
+Speed: ``benchmarks/traffic.py`` measures the layer against the plain ``sumo`` binary; its figures
+are in benchmarks/README.md.
 """
 
 from __future__ import annotations
@@ -53,6 +49,9 @@ import pyarrow.compute as pc
 from sbeh_yield import lifeline
 from sbeh_yield.traffic import netprep
 from sbeh_yield.inputs.validate import check_period, check_seed
+from sbeh_yield.inputs import vehicles
+from sbeh_yield.inputs.sumocfg import run_config
+from sbeh_yield.traffic import driver
 
 #: Simulated seconds between progress reports.
 CHUNK_S = 600.0
@@ -100,7 +99,6 @@ def write_detectors(detectors: pd.DataFrame, path: Path, out_file: Path,
 def sumo_args(scenario, prepared, seed: int, begin_s: float, end_s: float,
               extra_additionals: tuple[Path, ...] = ()) -> list[str]:
     """Command line for ``sumo`` (binary or libsumo) on the prepared network."""
-    from sbeh_yield.inputs.sumocfg import run_config
 
     args = ["sumo"]
     config = run_config(getattr(scenario, "sumo_options", {}))  # the configuration, cleaned
@@ -156,8 +154,6 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
     ``stats`` also holds SUMO's traffic accounting (:mod:`sbeh_yield.traffic.driver`) and
     ``depart_speed_capped`` (fixed depart speeds lowered by the network preparation).
     """
-    from sbeh_yield.inputs import vehicles
-    from sbeh_yield.traffic import driver
 
     seed = check_seed(seed)
     begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
@@ -584,7 +580,6 @@ def chunk_tables(records: dict, scenario, classes, seed: int, type_info: dict
     """Unsorted crossings and axles of some finished crossings; ``axles.crossing`` indexes rows
     of the crossings; ``crossings.attrs["dropped_unclassified"]`` counts vehicles without axle
     data (bicycles...)."""
-    from sbeh_yield.inputs import vehicles
 
     n = len(records["vehicle_id"])
     types = _vtype_lookup(scenario, type_info)
