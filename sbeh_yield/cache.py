@@ -236,6 +236,14 @@ def _remove(folder: Path) -> None:
         trash.unlink(missing_ok=True)
 
 
+def discard(folder: Path, why: str) -> None:
+    """Remove the entry at ``folder`` and forget its recorded digests, with one
+    :class:`CacheWarning` (a recorded entry its user found wrong: it is built again on next use)."""
+    warn(f"damaged cache entry ({why}); removed and rebuilt", folder)
+    _remove(Path(folder))
+    _unrecord(Path(folder))
+
+
 def ensure(folder: Path, build: Callable[[Path], dict | None]) -> Entry:
     """The verified entry at ``folder``, built by ``build(tmp)`` if absent or damaged.
 
@@ -386,4 +394,4 @@ def _rmdir_empty(folder: Path) -> None:
 
 
 __all__ = ["CacheWarning", "Entry", "ensure", "damage", "root", "preferred_root", "fallback_root",
-           "current_root", "info", "clear", "is_ours", "DIGESTS", "ENV", "RECORDS"]
+           "current_root", "info", "clear", "discard", "is_ours", "DIGESTS", "ENV", "RECORDS"]

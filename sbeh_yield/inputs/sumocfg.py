@@ -384,12 +384,14 @@ def run_config(options: dict[str, str], cache_dir: Path | None = None) -> Path |
     text = "\n".join(f"{k}={v}" for k, v in options.items())
     base = Path(cache_dir) if cache_dir is not None else installed.cache_root()
     key = text_digest(f"{cache.LAYOUT}\n{text}")[:24]
-    entry = cache.ensure(base / "sumocfg" / key, lambda tmp: write_config(options, tmp / "run.sumocfg") and None)
-    path = entry.path / "run.sumocfg"
-    if path.read_bytes() != config_bytes(options):  # pragma: no cover - a recorded entry of other bytes
-        raise InputError("the cached SUMO configuration differs from its options; run 'sbeh-yield cache --clear'",
-                         file=path)
-    return path
+    def build(tmp: Path) -> None:
+        write_config(options, tmp / "run.sumocfg")
+
+    entry = cache.ensure(base / "sumocfg" / key, build)
+    if (entry.path / "run.sumocfg").read_bytes() != config_bytes(options):  # written by other code
+        cache.discard(entry.path, "its configuration is not what these options make")
+        entry = cache.ensure(base / "sumocfg" / key, build)
+    return entry.path / "run.sumocfg"
 
 
 __all__ = ["SumoConfig", "SumoConfigWarning", "OptionSpec", "read_sumocfg", "write_config",
