@@ -35,6 +35,7 @@ import threading
 import time
 from typing import TYPE_CHECKING, Callable, Iterator
 
+from sbeh_yield import lifeline
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import code_digest
 from sbeh_yield.inputs.validate import check_workers
@@ -101,9 +102,11 @@ _PROGRESS_QUEUE = None
 PROGRESS_TOPIC = "sbeh-yield-progress"
 
 
-def _init_pool_worker(threads: int, queue=None) -> None:
-    """Pool initializer: numba threads before numba starts its pool (and after, if it already has);
-    the worker exits without the interpreter's last garbage collections, as the program does
+def _init_pool_worker(threads: int, queue=None, parent_pid: int | None = None) -> None:
+    """Pool initializer: the worker ends when ``parent_pid`` (the run) dies
+    (:func:`sbeh_yield.lifeline.die_with_parent`: no orphans after a ``kill -9``); numba threads
+    before numba starts its pool (and after, if it already has); the worker exits without the
+    interpreter's last garbage collections, as the program does
     (:func:`sbeh_yield.cli.main.command_line`: its tables are written and sent by then, and
     ``atexit`` work still runs), so that a pool's shutdown does not wait for them. ``queue``: where
     the worker's units report their simulated time (:func:`_queue_reporter`)."""
@@ -113,6 +116,8 @@ def _init_pool_worker(threads: int, queue=None) -> None:
     import warnings
 
     global _PROGRESS_QUEUE
+    if parent_pid is not None:
+        lifeline.die_with_parent(parent_pid)
     os.environ["NUMBA_NUM_THREADS"] = str(threads)
     _set_numba_threads(threads)
     _PROGRESS_QUEUE = queue
@@ -123,6 +128,11 @@ def _init_pool_worker(threads: int, queue=None) -> None:
 def _worker_warning(message, category, filename, lineno, line=None) -> str:
     """A warning in a pool worker as one line (Python's format adds the file and the source line)."""
     return f"sbeh-yield (worker {os.getpid()}): {category.__name__}: {' '.join(str(message).split())}\n"
+
+
+def _die_with_parent() -> None:
+    """A local Dask worker: end when its parent (this run, whose nanny started it) dies."""
+    lifeline.die_with_parent(os.getppid())
 
 
 def _kept(unit: Unit, result: tuple, keep: Callable | None) -> tuple:
@@ -233,7 +243,7 @@ class LocalEngine:
         ctx = multiprocessing.get_context("spawn")
         relay = _Relay(ctx.Queue())
         pool = ProcessPoolExecutor(max_workers=n, mp_context=ctx, initializer=_init_pool_worker,
-                                   initargs=(numba_threads(n), relay.queue))
+                                   initargs=(numba_threads(n), relay.queue, os.getpid()))
         try:
             yield functools.partial(_run_on_pool, pool, relay)
         finally:
@@ -278,6 +288,7 @@ class DaskEngine:
                     n_workers=self.workers or cores(), threads_per_worker=1, processes=True,
                     host="127.0.0.1", dashboard_address=None))
                 client = stack.enter_context(Client(cluster))
+                client.run(_die_with_parent)  # the local workers end with this process
             yield client
 
     def run(self, units: list[Unit], work: Callable, progress: Callable | None = None

@@ -76,7 +76,7 @@ def run(args) -> int:
 
     _check(args)
     check_out(args.out, ["site_ranking.parquet", "site_candidates.parquet", "chosen_bumps.csv", "site_map.png",
-                         "report.html", "site_candidates.geojson"])
+                         "report.html", "site_candidates.geojson"], source=args.scenario)
 
     def progress(stage: str, t: float, n: int) -> None:
         if not args.quiet:

@@ -37,13 +37,13 @@ import gzip
 import json
 import os
 import subprocess
-import tempfile
 import warnings
 import xml.etree.ElementTree as ET
 import xml.sax
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from sbeh_yield import cache, lifeline
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import text_digest
 from sbeh_yield import sumo as installed
@@ -121,32 +121,29 @@ class SumoConfig:
 def sumo_template() -> tuple[dict[str, OptionSpec], dict[str, str]]:
     """Every option of the installed ``sumo`` (``sumo --save-template``) and its synonyms.
 
-    Returns ``({name: OptionSpec}, {synonym or name: name})``. Kept in the cache folder as
-    JSON, keyed by the binary's path, size and modification time (asking SUMO costs every run otherwise).
+    Returns ``({name: OptionSpec}, {synonym or name: name})``. Kept in the cache folder (an
+    entry of kind ``template``: :func:`sbeh_yield.cache.ensure`, checked against the
+    digest the product recorded), keyed by the binary's path, size and modification time (0.05 s
+    a run otherwise).
     """
 
     installed.sumo_home()
     binary = Path(installed.sumo_binary("sumo"))
     st = binary.stat()
-    kept = installed.cache_root() / (
-        f"sumo-template-{text_digest(f'{binary.resolve()}|{st.st_size}|{st.st_mtime_ns}')[:16]}.json")
-    try:
-        specs_raw, names = json.loads(kept.read_text())
-        return {k: OptionSpec(k, *v) for k, v in specs_raw.items()}, names
-    except (OSError, ValueError, TypeError):
-        pass
-    specs, names = _saved_template(binary)
-    try:
-        with atomic_path(kept) as tmp:
-            tmp.write_text(json.dumps([{k: [v.type, v.section] for k, v in specs.items()}, names]))
-    except OSError:  # the cache is only a shortcut
-        pass
-    return specs, names
+    key = text_digest(f"{cache.LAYOUT}|{binary.resolve()}|{st.st_size}|{st.st_mtime_ns}")[:24]
+
+    def build(tmp: Path) -> None:
+        specs, names = _saved_template(binary)
+        (tmp / "template.json").write_text(json.dumps([{k: [v.type, v.section] for k, v in specs.items()}, names]))
+
+    entry = cache.ensure(installed.cache_root() / "template" / key, build)
+    specs_raw, names = json.loads((entry.path / "template.json").read_text())
+    return {k: OptionSpec(k, *v) for k, v in specs_raw.items()}, names
 
 
 def _saved_template(binary: Path) -> tuple[dict[str, OptionSpec], dict[str, str]]:
     """``sumo --save-template`` read into ``({name: OptionSpec}, {synonym or name: name})``."""
-    with tempfile.TemporaryDirectory(prefix="sbeh-sumocfg-") as tmp:
+    with lifeline.temporary_folder("sumocfg") as tmp:
         path = Path(tmp) / "template.xml"
         res = subprocess.run([str(binary), "--save-template", str(path)],
                              capture_output=True, text=True)
@@ -375,22 +372,26 @@ def config_bytes(options: dict[str, str]) -> bytes:
 def run_config(options: dict[str, str], cache_dir: Path | None = None) -> Path | None:
     """The cleaned configuration SUMO runs with (None if there is no option to give).
 
-    Content-addressed in the cache folder (the options are its whole content), so runs in
-    parallel share one file and nothing is written into the scenario folder; a cached file
-    whose bytes are not what the options make is written again.
+    A cache entry (:func:`sbeh_yield.cache.ensure`, kind ``sumocfg``) keyed by the
+    options (its whole content), so runs in parallel share one file and nothing is written into
+    the scenario folder; an entry whose bytes are not what the product recorded (an option added
+    by hand) is discarded and written again before SUMO reads it.
     """
     if not options:
         return None
 
-    text = "\n".join(f"{k}={v}" for k, v in sorted(options.items()))
-    path = (cache_dir or installed.cache_root()) / "sumocfg" / f"{text_digest(text)[:24]}.sumocfg"
-    try:
-        intact = path.read_bytes() == config_bytes(options)
-    except OSError:
-        intact = False
-    if not intact:
-        write_config(options, path)
-    return path
+    options = dict(sorted(options.items()))  # one order, one file
+    text = "\n".join(f"{k}={v}" for k, v in options.items())
+    base = Path(cache_dir) if cache_dir is not None else installed.cache_root()
+    key = text_digest(f"{cache.LAYOUT}\n{text}")[:24]
+    def build(tmp: Path) -> None:
+        write_config(options, tmp / "run.sumocfg")
+
+    entry = cache.ensure(base / "sumocfg" / key, build)
+    if (entry.path / "run.sumocfg").read_bytes() != config_bytes(options):  # written by other code
+        cache.discard(entry.path, "its configuration is not what these options make")
+        entry = cache.ensure(base / "sumocfg" / key, build)
+    return entry.path / "run.sumocfg"
 
 
 __all__ = ["SumoConfig", "SumoConfigWarning", "OptionSpec", "read_sumocfg", "write_config",

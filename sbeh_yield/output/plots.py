@@ -22,6 +22,18 @@ CLASS_ORDER = ["passenger_car", "suv", "van", "motorcycle", "bus", "coach", "rig
                "articulated_truck", "emergency"]
 MAX_LINES = 8
 DPI = 120
+#: Longest id drawn whole in a plot [characters]: longer ones end in "..." (the tables and the
+#: report's text keep every id whole). 40 characters fit a legend column of a 9-inch figure.
+LABEL_CHARS = 40
+
+
+def plain(text, limit: int = LABEL_CHARS) -> str:
+    """``text`` as a plot draws it: at most ``limit`` characters (a longer one cut, ending in
+    an ellipsis) and literally (``$`` escaped: no mathtext)."""
+    text = str(text)
+    if len(text) > limit:
+        text = text[:limit - 1] + "\u2026"
+    return text.replace("$", r"\$")
 
 
 def _save(fig: Figure, path: str | Path) -> Path:
@@ -29,11 +41,6 @@ def _save(fig: Figure, path: str | Path) -> Path:
     with atomic_path(path) as tmp:
         fig.savefig(tmp, format="png", dpi=DPI)
     return Path(path)
-
-
-def plain(text) -> str:
-    """``text`` as matplotlib draws it literally (``$`` escaped, no mathtext): ids, classes, devices."""
-    return str(text).replace("$", r"\$")
 
 
 def _need(df: pd.DataFrame, columns: list[str], what: str) -> None:
@@ -170,7 +177,7 @@ def plot_soc(soc: pd.DataFrame, path: str | Path, *, seed: int | None = None) ->
         shown = [b for b in bumps if b in set(_top_bumps(-mean_soc, MAX_LINES))]
         for bump in shown:
             g = d[d["bump_id"] == bump]
-            label = f"{bump}: {g['verdict'].iloc[0]} ({g['capacity_wh'].iloc[0]:.3g} Wh)"
+            label = f"{plain(bump)}: {g['verdict'].iloc[0]} ({g['capacity_wh'].iloc[0]:.3g} Wh)"
             ax.plot(g["time_h"] / 24.0, 100.0 * g["soc"], lw=1.0, label=label)
         more = f", {len(shown)} of {len(bumps)} bumps" if len(shown) < len(bumps) else ""
         ax.set_title(f"{dev}{more}", fontsize="medium")

@@ -35,7 +35,6 @@ import html
 import math
 import pickle
 import shutil
-import tempfile
 import time as _time
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field
@@ -47,6 +46,7 @@ import pandas as pd
 import pyarrow as pa
 import pyarrow.compute as pc
 
+from sbeh_yield import lifeline
 from sbeh_yield.traffic import netprep
 from sbeh_yield.inputs.validate import check_period, check_seed
 from sbeh_yield.inputs.vehicles import classify
@@ -162,7 +162,7 @@ def run_traffic(scenario, seed: int, *, progress: Callable[[float, int], None] |
     classes = vehicles.load_vehicle_classes() if classes is None else classes
     t0 = _time.perf_counter()
     prepared = netprep.prepare(scenario, cache_dir)
-    work = Path(tempfile.mkdtemp(prefix="sbeh-traffic-"))
+    work = lifeline.mkdtemp("traffic")
     try:
         out_file = work / "instant.xml"
         det_file = write_detectors(prepared.detectors, work / "detectors.add.xml", out_file,
