@@ -26,6 +26,7 @@ from typing import Callable, Sequence
 
 import pandas as pd
 
+from sbeh_yield import lifeline
 from sbeh_yield import __version__
 from sbeh_yield.batch import accounting, engine as eng
 from sbeh_yield.batch.store import PARTS, UnitStore, pending
@@ -33,6 +34,7 @@ from sbeh_yield.batch.units import Unit, plan_units, unit_inputs, unit_key
 from sbeh_yield.budgets import assessment as am
 from sbeh_yield.budgets import energy as budget
 from sbeh_yield.budgets.annual import annual_budget
+from sbeh_yield.budgets.demand_fit import demand_fit
 from sbeh_yield.chain import ModelChain, bump_designs, check_drive
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import code_digest, text_digest
@@ -43,7 +45,10 @@ from sbeh_yield.inputs import calendar
 from sbeh_yield.inputs.clock import HOW_TO_STATE, override, whole_hours
 from sbeh_yield.inputs.scenario import Scenario, load_scenario, with_clock
 from sbeh_yield.inputs.validate import check_period, check_seed_count
+from sbeh_yield.io import share_mode
 from sbeh_yield.output.parquet import write_parquet
+from sbeh_yield.output.progress import BatchProgress, log, step
+from sbeh_yield.output.software import versions
 from sbeh_yield.results import RunResult
 from sbeh_yield.traffic.driver import fork_is_safe
 from sbeh_yield.traffic.layer import run_traffic
@@ -153,7 +158,7 @@ def _traffic(unit, scenario, day_type, progress, traffic_store, fork: bool, whil
         stats = json.loads((folder / "stats.json").read_text())
         tables = [pd.read_parquet(folder / f"{n}.parquet") for n in TRAFFIC_PARTS]
         return tables[0], tables[1], {**stats, "traffic_reused": True}
-    with tempfile.TemporaryDirectory(prefix="sbeh-unit-") as work:
+    with lifeline.temporary_folder("unit") as work:
         sc = daytypes.scenario_for(scenario, day_type, Path(work))
         traffic = run_traffic(sc, unit.seed, progress=progress, begin_s=unit.begin_s, end_s=unit.end_s,
                               fork_sumo=fork, while_waiting=while_waiting)
@@ -174,6 +179,7 @@ def _keep_traffic(folder: Path, crossings: pd.DataFrame, axles: pd.DataFrame, st
             write_parquet(crossings, tmp / "crossings.parquet", table="crossings")
             write_parquet(axles, tmp / "axles.parquet", table="axles")
             (tmp / "stats.json").write_text(json.dumps(stats, sort_keys=True, default=str))
+            share_mode(tmp, folder=True)
             try:
                 os.rename(tmp, folder)
             except OSError:  # another unit kept the same traffic first
@@ -215,7 +221,7 @@ def combine_part(store: UnitStore, units: Sequence, part: str) -> pd.DataFrame:
 
 def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = None,
                  design: str | Sequence[str] | None = None, drive: str = "mmr",
-                 progress: Callable[[int, float, int], None] | None = None,
+                 progress: bool | Callable[[object, float, int], None] | None = None,
                  begin_s: float | None = None, end_s: float | None = None,
                  day_types: str | Sequence[str] | None = None, engine="local",
                  workers: int | None = None, scheduler=None, store: str | Path | None = None,
@@ -229,7 +235,10 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
     seeds : number of seeds to run (default: all the scenario lists).
     design : design name or path for every bump, or several (one batch each); default: each bump's own.
     drive : ``"mmr"`` or ``"rigid"``.
-    progress : ``progress(seed, sim_time_s, crossings_so_far)`` during SUMO runs in this process.
+    progress : True: a progress bar over the batch's simulated time with its ETA
+        (:class:`sbeh_yield.output.progress.BatchProgress`, tqdm: a widget in a notebook, text on stderr);
+        a callable: ``progress(unit, sim_time_s, crossings_so_far)`` while each unit's SUMO runs,
+        wherever it runs (this process, pool or Dask workers); None or False: nothing.
     begin_s, end_s : override the simulated period [s].
     day_types : day type names (a list or ``"a,b"``), ``"all"``, or None for the scenario's first.
     engine : ``"local"`` (process pool; one unit runs in this process), ``"dask"``, or an engine object.
@@ -245,22 +254,27 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
     if seeds is not None:
         check_seed_count(seeds)  # before anything is read or made
     runner = eng.make_engine(engine, workers=workers, scheduler=scheduler)
-    scenario = scenario_dir if isinstance(scenario_dir, Scenario) else load_scenario(scenario_dir)
-    scenario = with_clock(scenario, override(scenario.clock, start, timezone, country))
-    seed_list = choose_seeds(scenario, seeds)
-    all_types = scenario.day_types
-    chosen = daytypes.select(all_types, day_types)
-    choices = _design_choices(design)
-    sets = {c: bump_designs(scenario.bumps, c, scenario.designs) for c in choices}
-    begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
-                              scenario.end_s if end_s is None else end_s)
-    units = plan_units(scenario, chosen, seed_list, choices, drive, begin, end)
-    with tempfile.TemporaryDirectory(prefix="sbeh-store-") as tmp:
+    with step("scenario loaded and checked"):
+        scenario = scenario_dir if isinstance(scenario_dir, Scenario) else load_scenario(scenario_dir)
+        scenario = with_clock(scenario, override(scenario.clock, start, timezone, country))
+        seed_list = choose_seeds(scenario, seeds)
+        all_types = scenario.day_types
+        chosen = daytypes.select(all_types, day_types)
+        choices = _design_choices(design)
+        sets = {c: bump_designs(scenario.bumps, c, scenario.designs) for c in choices}
+        begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
+                                  scenario.end_s if end_s is None else end_s)
+    with step("units planned"):
+        units = plan_units(scenario, chosen, seed_list, choices, drive, begin, end)
+    lifeline.sweep()  # temporary folders of killed runs
+    with lifeline.temporary_folder("store") as tmp:
         st = UnitStore(store if store is not None else tmp)
         st.clean()
         todo = pending(units, st)
         todo_keys = {u.key for u in todo}
         reused = [u.key for u in units if u.key not in todo_keys]
+        log.info("%d unit(s): %d to run on the %s engine, %d found in %s", len(units), len(todo),
+                 getattr(runner, "name", type(runner).__name__), len(reused), st.root)
         done = 0
         if on_unit is not None:
             for u in units:
@@ -271,23 +285,33 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
                                  fork=fork_sumo(runner, len(todo), end - begin))
         keep = functools.partial(_keep_unit, store=str(st.root.resolve()), scenario=scenario,
                                  engine=getattr(runner, "name", type(runner).__name__), code=code_digest())
+        bar = BatchProgress(todo, total_units=len(units)) if progress is True else None
+        report = bar if progress is True else (progress or None)
         with _session(runner, len(todo)) as run_on:  # the units, then the assessment's tasks
             # where the workers see the store, each writes its units' partitions (the tables
             # need not travel, nor this process write them while the workers run)
-            for unit, (frames, stats) in run_on(todo, work, progress,
-                                                keep if getattr(runner, "shares_files", False) else None):
-                if frames is not None:
-                    keep(unit, frames, stats)
-                done += 1
-                if on_unit is not None:
-                    on_unit(done, len(units), unit, stats)
-            read = {p: combine_part(st, units, p) for p in ("axles", "daily")}
-            sensitivity = _submit_sensitivity(run_on, _task_workers(runner, len(todo)), read["axles"],
-                                              read["daily"], scenario, sets, drive)
-            tables = combine(st, units, all_types, read)  # while the workers re-harvest
-            stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
-            assessed, notes = _assess(sensitivity, tables, scenario, sets, chosen, begin, end, drive)
+            with step(f"{len(todo)} unit(s) run"), (bar or contextlib.nullcontext()):
+                for unit, (frames, stats) in run_on(todo, work, report,
+                                                    keep if getattr(runner, "shares_files", False) else None):
+                    if frames is not None:
+                        keep(unit, frames, stats)
+                    done += 1
+                    if bar is not None:
+                        bar.unit_done(unit, stats)
+                    log.info("unit %s done: %s crossings in %.1f s", unit.label(), f"{stats.get('crossings', 0):,}",
+                             stats.get("wall_s", float("nan")))
+                    if on_unit is not None:
+                        on_unit(done, len(units), unit, stats)
+            with step("tables combined from the store"):
+                read = {p: combine_part(st, units, p) for p in ("axles", "daily")}
+                sensitivity = _submit_sensitivity(run_on, _task_workers(runner, len(todo)), read["axles"],
+                                                  read["daily"], scenario, sets, drive)
+                tables = combine(st, units, all_types, read)  # while the workers re-harvest
+                stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
+            with step("assessment (window, exceedance, uncertainty, seasons, lifetime, losses)"):
+                assessed, notes = _assess(sensitivity, tables, scenario, sets, chosen, begin, end, drive)
     tables.update(assessed)
+    tables["demand_fit"] = _demand_fit(scenario, tables["crossings"], units, stats_of, begin, end)
     clock = scenario.run_clock()
     tables, clock_notes = on_calendar(tables, scenario, clock, chosen, begin, end)
     notes = clock_notes + notes
@@ -300,7 +324,8 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
         "config_hash": text_digest("".join(u.key for u in units)),
         "unit_keys": [u.key for u in units], "assessment_notes": notes,
         "clock": None if clock is None else clock.to_dict(), "clock_notes": clock_notes,
-        "traffic": accounting.summarize(units, stats_of),
+        "traffic": accounting.summarize(units, stats_of), "software": versions(),
+        **_demand_provenance(scenario),
     }
     return RunResult(scenario=scenario, seeds=seed_list, drive=drive, designs=first, provenance=provenance,
                      day_types=all_types, day_types_run=tuple(d.name for d in chosen), units=units,
@@ -337,6 +362,27 @@ def on_calendar(tables: dict, scenario, clock, chosen: list, begin_s: float, end
     else:
         notes.append(f"The year's hourly series (year_hourly.parquet/.csv) was not written: {why}.")
     return out, notes
+
+
+def _demand_fit(scenario, crossings: pd.DataFrame, units, stats_of: dict, begin: float, end: float) -> pd.DataFrame:
+    """The counts of the scenario's ``[demand]`` against the run (:mod:`sbeh_yield.budgets.demand_fit`)."""
+    runs = {}
+    for u in units:
+        runs.setdefault((u.seed, u.day_type), stats_of.get(u.key, {}))
+    return demand_fit(getattr(scenario, "demand", None), crossings, runs, begin, end)
+
+
+def _demand_provenance(scenario) -> dict:
+    """How the scenario's demand was made, for the reports (``demand_mode``, ``demand_notes``)."""
+    spec = getattr(scenario, "demand", None)
+    if spec is None:
+        return {}
+    out = {"demand_mode": spec.mode, "demand_notes": list(spec.notes)}
+    if spec.counts is not None:
+        out["demand_counts_file"] = str(spec.counts.path)
+        if spec.counts.date:
+            out["demand_counts_date"] = spec.counts.date
+    return out
 
 
 def _session(runner, n_units: int):
@@ -412,7 +458,7 @@ def _manifest(unit, scenario, day_type, stats: dict, engine: str) -> dict:
     return {"key": unit.key, "unit": asdict(unit), "day_type": day_type.spec(),
             "inputs": unit_inputs(unit, scenario, day_type),
             "provenance": {"package": "sbeh-yield", "version": __version__, "scenario": scenario.name,
-                           "engine": engine, "code": code_digest()},
+                           "engine": engine, "code": code_digest(), "software": versions()},
             "stats": stats, "written_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime())}
 
 

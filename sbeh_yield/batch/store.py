@@ -19,6 +19,7 @@ import pandas as pd
 
 from sbeh_yield import columns
 from sbeh_yield.batch.units import Unit
+from sbeh_yield.io import share_mode
 from sbeh_yield.output.parquet import write_parquet
 from sbeh_yield.output.reports import recover
 
@@ -58,6 +59,7 @@ class UnitStore:
             for name in PARTS:
                 write_parquet(frames[name], tmp / f"{name}.parquet", provenance=prov, table=name)
             (tmp / MANIFEST).write_text(json.dumps(manifest, indent=1, sort_keys=True, default=str))
+            share_mode(tmp, folder=True)  # mkdtemp's 0700 -> what the umask gives a folder
             try:
                 os.rename(tmp, final)
             except OSError:  # already there (another run finished it first): keep that one

@@ -519,9 +519,10 @@ def cost_inputs(costs: Costs) -> pd.DataFrame:
                           "source": costs.sources.get(k, "")} for k, v in costs.values.items()])
 
 
-@dataclass
+@dataclass(repr=False)
 class Assessment:
-    """The economics tables of one run (all DataFrames; money in ``currency``)."""
+    """The economics tables of one run (all DataFrames; money in ``currency``; a short ``repr``)."""
+
 
     currency: str
     bumps: pd.DataFrame
@@ -530,6 +531,12 @@ class Assessment:
     inputs: pd.DataFrame
     irradiation: pd.DataFrame | None
     notes: list[str] = field(default_factory=list)
+
+    def __repr__(self) -> str:
+        devices = self.devices["device"].nunique() if "device" in self.devices else 0
+        sizes = ", ".join(f"{k} ({len(v):,}×{len(v.columns)})" for k, v in self.tables().items())
+        return (f"Assessment: cost of energy of {len(self.bumps)} bump(s) and {devices} device(s), in "
+                f"{self.currency}\n  tables (rows×columns): {sizes}")
 
     def tables(self) -> dict[str, pd.DataFrame]:
         """The tables under the names :func:`sbeh_yield.output.html.render_report` reads."""

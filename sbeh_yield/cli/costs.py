@@ -44,7 +44,7 @@ def run(args) -> int:
         check_seed(args.seed, "--seed")
     if args.bumps is not None and not Path(args.bumps).is_file():
         raise InputError("file not found", file=args.bumps, field="--bumps")
-    check_out(args.out, ["bump_costs.parquet", "trip_costs.parquet"])
+    check_out(args.out, ["bump_costs.parquet", "trip_costs.parquet"], source=args.scenario)
     res = bump_costs(args.scenario, seed=args.seed, begin_s=args.begin_s, end_s=args.end_s,
                      drive=args.drive, design=args.design, bumps_file=args.bumps)
     prov = {**res.provenance, "unattributed": res.unattributed}

@@ -60,6 +60,7 @@ from sbeh_yield.inputs.design import Design, load_design
 from sbeh_yield.inputs.validate import check_seed, check_seed_count
 from sbeh_yield.inputs.csvtable import LINE, read_csv_table
 from sbeh_yield.inputs.sumocfg import SumoConfig, read_sumocfg
+from sbeh_yield.inputs.stations import parse_demand
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number, resolve_path, table
 from sbeh_yield.inputs.vehicles import check_vtypes
 from sbeh_yield.inputs.design import available_designs
@@ -83,6 +84,7 @@ _TOP_KEYS = {"sumo", "bumps", "run", "begin_s", "end_s", "name", "description", 
              "day_types",  # [day_types.*]: parsed by sbeh_yield.inputs.daytypes
              # assessment tables, parsed by sbeh_yield.budgets.exceedance, .seasons, .profiles
              "uncertainty", "traffic_factors", "hourly_profile",
+             "demand",  # [demand]: parsed by sbeh_yield.inputs.stations
              "clock",  # [clock]: parsed by sbeh_yield.inputs.clock
              "weather"}  # [weather] file: read by sbeh_yield.inputs.weather
 _SUMO_KEYS = {"config", "net", "routes", "additional", "begin_s", "end_s"}
@@ -139,6 +141,9 @@ class Scenario:
     uncertainty: exceedance.Uncertainty | None = field(default=None, repr=False)
     traffic_factors: seasons.TrafficFactors | None = field(default=None, repr=False)
     hourly_profile: profiles.HourlyProfile | None = field(default=None, repr=False)
+    #: ``[demand]``: how the demand was made and the station counts it must match
+    #: (:class:`sbeh_yield.inputs.stations.DemandSpec`); None without the table.
+    demand: Any = field(default=None, repr=False)
     #: Options SUMO gets from the scenario's configuration (:mod:`sbeh_yield.inputs.sumocfg`).
     sumo_options: dict[str, str] = field(default_factory=dict, repr=False)
     #: Options of the configuration that the run ignores, with the reason (named in a warning).
@@ -228,6 +233,7 @@ def load_scenario(path: str | Path) -> Scenario:
         raise InputError(f"not a readable SUMO network ({type(err).__name__}: {err})",
                          file=net) from None
     bumps = read_bumps(bump_file, netobj, settings, base=base)
+    demand = parse_demand(raw.get("demand"), file=toml_path, base=base, net=netobj, bumps=bumps)
     designs = {d: load_design(d) for d in sorted(set(bumps["design"]))}
     vtypes = read_vtypes(list(routes) + list(adds))
     check_vtypes(vtypes)
@@ -238,7 +244,7 @@ def load_scenario(path: str | Path) -> Scenario:
                     end_s=end_s, step_length_s=step, ballistic=ballistic,
                     seeds=seeds, bumps=bumps, bump_file=bump_file,
                     settings=settings, vtypes=vtypes, name=name, description=description,
-                    sources=sources, day_types=types, designs=designs, **assessment,
+                    sources=sources, day_types=types, designs=designs, **assessment, demand=demand,
                     sumo_options=dict(cfg.options) if cfg is not None else {},
                     sumo_ignored=dict(cfg.ignored) if cfg is not None else {})
 

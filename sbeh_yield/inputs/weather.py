@@ -28,6 +28,7 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield.errors import InputError
+from sbeh_yield.inputs.csvtable import read_text
 
 #: The largest GHI of a year must lie in this range [W/m^2]: clear-sky noon irradiance reaches
 #: ~1,000-1,100 W/m^2 at sea level and cloud enhancement briefly ~1,400 (the solar constant is
@@ -58,11 +59,10 @@ def read_monthly_irradiation(path: str | Path) -> pd.DataFrame:
     panel's plane [kWh/m^2/d], > 0 (e.g. from PVGIS or a local met service).
     """
     path = Path(path)
+    text = read_text(path)  # missing, not UTF-8, a control character: one line naming the line
     try:
-        df = pd.read_csv(path, comment="#")
-    except FileNotFoundError:
-        raise InputError("file not found", file=path) from None
-    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError) as err:
+        df = pd.read_csv(io.StringIO(text), comment="#")
+    except (pd.errors.ParserError, pd.errors.EmptyDataError) as err:
         raise InputError(f"not a CSV table ({err})", file=path) from None
     for col in ("month", "irradiation_kwh_per_m2_day"):
         if col not in df.columns:

@@ -51,7 +51,6 @@ from __future__ import annotations
 import base64
 import json
 import math
-import os
 from pathlib import Path
 from typing import Callable, Iterable, Mapping, Sequence
 
@@ -59,15 +58,17 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield import __version__
+from sbeh_yield.budgets.demand_fit import GEH_OK, GEH_SHARE_OK, fit_summary
+from sbeh_yield.output.headline import TEXT_COLUMNS, headline, num, shown, text_table  # num: the one number format
 from sbeh_yield.output import report_figures as fig
 from sbeh_yield.io import atomic_path
-from sbeh_yield.budgets.economics import bump_energy
 from sbeh_yield.inputs.vehicles import default_tire
 
 #: Section order: (anchor, title).
 SECTIONS = [
     ("question", "The question"),
     ("answer", "The answer per bump"),
+    ("demand", "The traffic: how it was made and how well it fits the counts"),
     ("map", "Where the bumps are"),
     ("daily-profile", "Daily profile"),
     ("monthly-profile", "Monthly profile"),
@@ -98,25 +99,6 @@ EXPECTED = {
 
 
 # --- formatting ------------------------------------------------------------------------------
-
-def num(v, digits: int = 3, *, inf: str = "never") -> str:
-    """A number for reading: ``digits`` significant digits, thousands separators, no exponent."""
-    if v is None:
-        return "–"
-    try:
-        x = float(v)
-    except (TypeError, ValueError):
-        return str(v)
-    if math.isnan(x):
-        return "–"
-    if math.isinf(x):
-        return inf
-    if x == 0:
-        return "0"
-    mag = math.floor(math.log10(abs(x)))
-    decimals = max(0, digits - 1 - mag)
-    return f"{x:,.{decimals}f}"
-
 
 def cell(text, cls: str = "") -> dict:
     return {"text": str(text), "cls": cls}
@@ -172,35 +154,23 @@ class _Report:
 
     # shared numbers
     def _bump_energy(self) -> pd.DataFrame:
+        """The headline per bump (:func:`sbeh_yield.output.headline.headline`): what the terminal shows too."""
 
-        e = bump_energy(self.t["daily"], per_window=self.per_window)
-        exc = self.t.get("exceedance")
-        if exc is not None and len(exc) and "design" not in e.columns:
-            # P50/P90 as probabilities of exceedance over every uncertainty source (budgets.exceedance)
-            x = exc.groupby("bump_id")[["energy_delivered_wh_per_day_mean", "energy_delivered_wh_per_day_p50",
-                                        "energy_delivered_wh_per_day_p90"]].first() / 1000.0
-            for stat in ("mean", "p50", "p90"):
-                e[f"energy_delivered_kwh_per_day_{stat}"] = e["bump_id"].map(
-                    x[f"energy_delivered_wh_per_day_{stat}"]).to_numpy()
-            e.attrs["exceedance"] = True
-        d = self.t.get("daily_simulated", self.t["daily"])
-        if "vehicles" in d.columns:
-            d = d[d["duration_s"] > 0]
-            v = (d["vehicles"] * (1.0 if self.per_window else 86400.0 / d["duration_s"])).groupby(d["bump_id"]).mean()
-            e["vehicles_per_day"] = e["bump_id"].map(v).to_numpy()
-        return e
+        return headline(self.t)
 
     def _window_warning(self) -> list[str]:
         if self.energy is None or not len(self.energy):
             return []
         out = []
-        h = float(self.energy["simulated_hours_per_day"].min())
+        d = self.t["daily"][self.t["daily"]["duration_s"] > 0]
+        h = float(d.groupby("bump_id")["duration_s"].mean().min()) / 3600.0 if len(d) else 0.0
         if self.per_window:
             out.append(f"Only {h:.3g} h were simulated and the simulation clock's start is not stated: the window is "
                        "reported as simulated, not expanded to a day; every 'kWh' below is the energy in the window. "
                        'State when the clock starts ([clock] start = "2026-03-10T08:00", timezone = "Europe/Rome" in '
                        "scenario.toml, or run --start) to expand it by the hourly profile at its real hours.")
-        elif "daily_simulated" in self.t and self.t["daily_simulated"] is not None:
+            return out
+        if "daily_simulated" in self.t and self.t["daily_simulated"] is not None:
             sim = self.t["daily_simulated"]
             hours = float(sim["duration_s"].max()) / 3600.0 if len(sim) else 0.0
             profile = str(self.t["daily"]["profile"].iloc[0]) if "profile" in self.t["daily"] else "?"
@@ -211,8 +181,8 @@ class _Report:
             out.append(f"Only {h:.3g} h of each day were simulated. Figures per day scale that window to "
                        "24 h, which overstates a day if the window is a busy period; run the full day for a "
                        "decision.")
-        n = int(self.energy["seed_days"].min())
-        if self.energy.attrs.get("exceedance"):
+        n = int(d.groupby("bump_id").size().min()) if len(d) else 0
+        if self._exceedance():
             out.append("P50 and P90 are the daily energies exceeded with 50 % and 90 % probability over every "
                        "uncertainty source (exceedance.parquet; each source's share in uncertainty.parquet).")
         elif n < 10:
@@ -250,29 +220,22 @@ class _Report:
     def answer(self) -> dict:
         if self.energy is None:
             return {"missing": _why_missing(self.t, "daily")}
-        e = self.energy.sort_values("energy_delivered_kwh_per_day_p50", ascending=False)
-        runs = self._runs_by_bump()
-        no_runs = "sizing not computed" if runs is None else "none"
-        runs = runs or {}
+        e = self.energy.sort_values("energy_delivered_kwh_per_day_p50", ascending=False, kind="stable")
         lcoe = self._by_bump("economics_bumps", "lcoe_p50")
-        p90 = "P90 (exceeded with 90 % probability)" if e.attrs.get("exceedance") else "P90 (exceeded 90 % of days)"
-        per = "in the window" if self.per_window else "per day"
-        headers = ["bump", f"vehicles {per}", f"delivered kWh {per}, mean" if self.per_window else "delivered kWh/day, mean",
-                   "P50", p90, "devices it runs (battery)", f"cost of energy, P50 [{self.currency}/kWh]"]
-        rows = []
-        for r in e.itertuples():
-            rows.append([cell(_bump_label(r)), ncell(getattr(r, "vehicles_per_day", math.nan)),
-                         ncell(r.energy_delivered_kwh_per_day_mean), ncell(r.energy_delivered_kwh_per_day_p50),
-                         ncell(r.energy_delivered_kwh_per_day_p90),
-                         cell(runs.get(r.bump_id, no_runs)),
-                         ncell(lcoe.get(r.bump_id, math.nan), inf="no energy")])
+        headers, text = text_table(e)  # as the terminal shows it
+        headers = headers + [f"cost of energy, P50 [{self.currency}/kWh]"]
+        kinds = ["" if c in TEXT_COLUMNS else "num" for c in shown(e)]
+        rows = [[cell(t[0])] + [cell(v, k) for v, k in zip(t[1:], kinds)]
+                + [ncell(lcoe.get(b, math.nan), inf="no energy")] for t, b in zip(text, e["bump_id"])]
+        runs = "devices_run" in e and e["devices_run"].map(bool).any()
         best = e.iloc[0]
         p50 = best["energy_delivered_kwh_per_day_p50"]
         power = f"a mean power of {num(p50 * 1000.0 / 24.0)} W"
         if self.per_window:
             lead = [f"In the simulated window (not a day: it has no clock) the bumps deliver between "
-                    f"{num(e['energy_delivered_kwh_per_day_p50'].min())} and "
-                    f"{num(e['energy_delivered_kwh_per_day_p50'].max())} kWh (P50, after the power electronics)."]
+                    f"{num(e['energy_delivered_kwh_in_window'].min())} and "
+                    f"{num(e['energy_delivered_kwh_in_window'].max())} kWh (mean over seeds, after the power "
+                    "electronics)."]
         elif len(e) == 1:
             lead = [f"The bump {best['bump_id']} delivers {num(p50)} kWh a day (P50, after the power electronics), "
                     f"{power}."]
@@ -282,35 +245,65 @@ class _Report:
                     f"electronics); the best, {best['bump_id']}, delivers {num(p50)} kWh a day, {power}."]
         if runs:
             lead.append("Devices are named where the bump runs them with no loss of load in the steady state "
-                        "(the worst traffic seed decides); the battery is the one the sizing needs.")
+                        "(the worst traffic seed decides): with the default battery, or with the larger one named.")
         return {"lead": lead, "warnings": self._window_warning(),
                 "tables": [table("Energy delivered per bump", headers, rows,
                                  "P50 and P90: the daily energy exceeded with 50 % and 90 % probability over every "
-                                 "uncertainty source (exceedance.parquet), as in wind and solar yield assessments."
-                                 if e.attrs.get("exceedance") else
+                                 "uncertainty source (exceedance.parquet), as in wind and solar yield assessments. "
+                                 "Generator energy: before the rated chain's limits and the power electronics."
+                                 if self._exceedance() else
                                  "P50: the median seed-day; P90: the value exceeded on 90 % of the seed-days "
-                                 "(the 10th percentile), as in wind and solar yield assessments.")]}
+                                 "(the 10th percentile), as in wind and solar yield assessments. Generator energy: "
+                                 "before the rated chain's limits and the power electronics.")]}
 
-    def _runs_by_bump(self) -> dict[str, str] | None:
-        if not _has(self.t, "sizing"):
-            return None
-        worst = _worst_seed(self.t["sizing"])
-        out = {}
-        for bump, g in worst.groupby("bump_id", sort=True):
-            parts = []
-            for r in g.sort_values("device").itertuples():
-                if r.verdict_code == "runs":
-                    parts.append(f"{r.device} ({num(r.battery_wh)} Wh)")
-                elif r.verdict_code == "needs_larger_battery":
-                    parts.append(f"{r.device} (needs ≥ {num(r.min_battery_wh, 2)} Wh)")
-            out[bump] = ", ".join(parts) or "none"
-        return out
+    def _exceedance(self) -> bool:
+        return self.energy is not None and len(self.energy) and self.energy["basis"].iloc[0] == "exceedance"
 
     def _by_bump(self, name: str, column: str) -> dict:
         df = self.t.get(name)
         if not _has(self.t, name) or column not in df.columns:
             return {}
         return df.groupby("bump_id")[column].min().to_dict()
+
+    def demand(self) -> dict:
+        """How the demand was made (provenance ``demand_mode``/``demand_notes``) and the fit to the counts."""
+        mode = self.p.get("demand_mode")
+        notes = [str(n) for n in (self.p.get("demand_notes") or [])]
+        fit = self.t.get("demand_fit")
+        s = fit_summary(fit) if isinstance(fit, pd.DataFrame) else None
+        if mode is None and s is None:
+            return {"lead": ["The scenario's own SUMO demand (no [demand] table): nothing says how it compares with "
+                             "counts at these streets."]}
+        words = {"counts": "sampled from candidate routes with SUMO's routeSampler.py to match the hourly counts "
+                           f"by class at the stations of {self.p.get('demand_counts_file', 'the counts file')}",
+                 "road_class": "a DEFAULT BY OSM ROAD CLASS, not counted: each street's AADT range middle "
+                               "(data/road_class_demand.toml) split by the hourly profile, sampled with SUMO's "
+                               "routeSampler.py; its spread enters the uncertainty budget as demand uncertainty",
+                 "random": "uniform random trips over the whole network (randomTrips.py), not counted"}
+        lead = [f"Traffic: {words.get(mode, 'the scenario own demand')}."]
+        warnings_, tables = [], []
+        if mode in ("road_class", "random"):
+            warnings_.append("The demand is not a count at these streets: the energy scales with the vehicles over a "
+                             "bump, so count the candidate streets (sbeh-yield osm --counts) before deciding.")
+        if s is not None:
+            lead.append(f"Fit: GEH < {GEH_OK:g} for {s['share_ok']:.0%} of the {s['n']} counted station-hours by class "
+                        f"(the UK DMRB calibration criterion asks at least {GEH_SHARE_OK:.0%}: "
+                        f"{'met' if s['meets'] else 'NOT met'}); counted {s['counted']:,}, simulated "
+                        f"{s['simulated']:,} vehicles at {s['stations']} station(s).")
+            if not s["meets"]:
+                warnings_.append("The simulated traffic does not reproduce the counts to the DMRB criterion: the "
+                                 "energies are for other traffic than the one counted.")
+            worst = fit.groupby("station").agg(counted=("counted_vehicles", "sum"),
+                                               simulated=("simulated_vehicles", "sum"), geh=("geh", "mean"),
+                                               geh_max=("geh", "max"), ok=("geh", lambda g: float((g < GEH_OK).mean())))
+            worst = worst.sort_values("geh", ascending=False, kind="stable")
+            tables.append(table("Stations, worst fit first", ["station", "counted", "simulated", "mean GEH",
+                                                              "largest GEH", f"share GEH < {GEH_OK:g}"],
+                                [[cell(st), ncell(r.counted), ncell(r.simulated), ncell(r.geh, 2), ncell(r.geh_max, 2),
+                                  cell(f"{r.ok:.0%}")] for st, r in worst.iterrows()],
+                                "Counted and simulated are summed over the hours, classes and seeds; "
+                                "demand_fit.parquet has each hour and class."))
+        return {"lead": lead, "bullets": notes, "warnings": warnings_, "tables": tables}
 
     def map(self) -> dict:
         if not _has(self.t, "bump_locations"):
@@ -321,8 +314,12 @@ class _Report:
         roads = self.t.get("roads")
         geo = "lat_deg" in loc and bool(np.isfinite(loc["lat_deg"].to_numpy(dtype=float)).all())
         site = self.p.get("site_lon_lat_deg")
-        lead = ["Longitude and latitude from the network's projection." if geo else
-                "The network has no geographic projection: positions are the network's x/y in metres. "
+        lead = ["Longitude and latitude from the network's projection (WGS 84); bumps.geojson has each bump there "
+                "with its delivered P50/P90, vehicles per day and the devices it runs, for a GIS or a web map."
+                if geo else
+                "The network has no geographic projection: positions are the network's x/y in metres, and no "
+                "bumps.geojson was written (GeoJSON is longitude/latitude; a network imported from OpenStreetMap, "
+                "`sbeh-yield osm`, or converted with netconvert --proj.utm has one). "
                 + (f"The site's location was given separately (longitude {site[0]}, latitude {site[1]} deg)."
                    if site else "The site's location is missing (give --latitude and --longitude for the solar "
                                 "comparison).")]
@@ -492,8 +489,8 @@ class _Report:
 
     def assumptions(self) -> dict:
         bullets = [
-            "Traffic: SUMO's random demand and driver behaviour; the spread between P50 and P90 shows only this "
-            "randomness (seeds), not the uncertainties below.",
+            "Traffic: SUMO's demand (how it was made: section 3) and driver behaviour; the spread between P50 and P90 "
+            "over seeds alone shows only their randomness, not the uncertainties below.",
             "Crossing speeds come from SUMO drivers slowing for the bump; real drivers' speeds over harvesting "
             "bumps are not measured here.",
             "Vehicles: quarter-car parameters and axle loads per class from published sets (data/vehicles); a "
@@ -575,7 +572,7 @@ def build_sections(tables: Mapping[str, pd.DataFrame | None], provenance: Mappin
     """The report's sections as plain data (anchor, title, lead, tables, images, missing, ...)."""
     rep = _Report(tables, provenance or {}, currency, notes)
     builders: dict[str, Callable[[], dict]] = {
-        "question": rep.question, "answer": rep.answer, "map": rep.map, "daily-profile": rep.daily_profile,
+        "question": rep.question, "answer": rep.answer, "demand": rep.demand, "map": rep.map, "daily-profile": rep.daily_profile,
         "monthly-profile": rep.monthly_profile, "classes": rep.classes, "losses": rep.losses, "limits": rep.limits,
         "sizing": rep.sizing, "cost": rep.cost, "assumptions": rep.assumptions, "provenance": rep.provenance}
     out = []
@@ -629,7 +626,4 @@ def render_report(tables: Mapping[str, pd.DataFrame | None], path: str | Path, *
     text = render_html(tables, provenance, title=title, currency=currency, notes=notes)
     with atomic_path(path) as tmp:
         tmp.write_text(text, encoding="utf-8")
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # a page to share: the usual file mode, not mkstemp's 0600
     return Path(path)

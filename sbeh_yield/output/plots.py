@@ -15,12 +15,25 @@ from matplotlib.figure import Figure
 
 from sbeh_yield.columns import require
 from sbeh_yield.io import atomic_path
+from sbeh_yield.output.labels import place_labels
 
 #: Vehicle classes in a fixed order, so that each keeps its colour from plot to plot.
 CLASS_ORDER = ["passenger_car", "suv", "van", "motorcycle", "bus", "coach", "rigid_truck",
                "articulated_truck", "emergency"]
 MAX_LINES = 8
 DPI = 120
+#: Longest id drawn whole in a plot [characters]: longer ones end in "..." (the tables and the
+#: report's text keep every id whole). 40 characters fit a legend column of a 9-inch figure.
+LABEL_CHARS = 40
+
+
+def plain(text, limit: int = LABEL_CHARS) -> str:
+    """``text`` as a plot draws it: at most ``limit`` characters (a longer one cut, ending in
+    an ellipsis) and literally (``$`` escaped: no mathtext)."""
+    text = str(text)
+    if len(text) > limit:
+        text = text[:limit - 1] + "\u2026"
+    return text.replace("$", r"\$")
 
 
 def _save(fig: Figure, path: str | Path) -> Path:
@@ -28,11 +41,6 @@ def _save(fig: Figure, path: str | Path) -> Path:
     with atomic_path(path) as tmp:
         fig.savefig(tmp, format="png", dpi=DPI)
     return Path(path)
-
-
-def plain(text) -> str:
-    """``text`` as matplotlib draws it literally (``$`` escaped, no mathtext): ids, classes, devices."""
-    return str(text).replace("$", r"\$")
 
 
 def _need(df: pd.DataFrame, columns: list[str], what: str) -> None:
@@ -169,7 +177,7 @@ def plot_soc(soc: pd.DataFrame, path: str | Path, *, seed: int | None = None) ->
         shown = [b for b in bumps if b in set(_top_bumps(-mean_soc, MAX_LINES))]
         for bump in shown:
             g = d[d["bump_id"] == bump]
-            label = f"{bump}: {g['verdict'].iloc[0]} ({g['capacity_wh'].iloc[0]:.3g} Wh)"
+            label = f"{plain(bump)}: {g['verdict'].iloc[0]} ({g['capacity_wh'].iloc[0]:.3g} Wh)"
             ax.plot(g["time_h"] / 24.0, 100.0 * g["soc"], lw=1.0, label=label)
         more = f", {len(shown)} of {len(bumps)} bumps" if len(shown) < len(bumps) else ""
         ax.set_title(f"{dev}{more}", fontsize="medium")
@@ -187,12 +195,13 @@ def plot_soc(soc: pd.DataFrame, path: str | Path, *, seed: int | None = None) ->
     return _save(fig, path)
 
 
-def plot_network_map(net_file: str | Path, bumps: pd.DataFrame, energy_wh_per_day: pd.Series, path: str | Path,
-                     *, title: str = "") -> Path:
-    """The road network (sumolib) with each bump as a dot coloured by its daily energy [Wh/day].
+def network_map(net_file: str | Path, bumps: pd.DataFrame, energy_kwh_per_day: pd.Series, *, title: str = "",
+                what: str = "delivered energy, P50 [kWh/day]") -> Figure:
+    """The road network (sumolib) with each bump as a dot coloured by ``energy_kwh_per_day``
+    (indexed by bump id; ``what`` names it with its unit, on the colour bar), labels placed
+    without overlaps (:func:`sbeh_yield.output.labels.place_labels`).
 
-    ``bumps`` needs ``bump_id, edge, pos_m`` (lane-0 position [m]); ``energy_wh_per_day`` is
-    indexed by bump id.
+    ``bumps`` needs ``bump_id, edge, pos_m`` (lane-0 position [m]).
     """
     import sumolib
     from matplotlib.collections import LineCollection
@@ -207,19 +216,25 @@ def plot_network_map(net_file: str | Path, bumps: pd.DataFrame, energy_wh_per_da
         x, y = positionAtShapeOffset(lane.getShape(), float(row.pos_m))
         xs.append(x)
         ys.append(y)
-        values.append(float(energy_wh_per_day.get(row.bump_id, 0.0)))
-        labels.append(str(row.bump_id))
+        values.append(float(energy_kwh_per_day.get(row.bump_id, 0.0)))
+        labels.append(plain(row.bump_id))
     fig = Figure(figsize=(8, 7), layout="constrained")
     ax = fig.add_subplot()
     ax.add_collection(LineCollection(segments, colors="0.6", linewidths=1.0))
     points = ax.scatter(xs, ys, c=values, cmap="viridis", s=90, edgecolors="k", zorder=3,
                         vmin=0.0, vmax=max(values + [1e-9]))
-    for x, y, label in zip(xs, ys, labels):
-        ax.annotate(label, (x, y), xytext=(5, 5), textcoords="offset points", fontsize=8)
-    fig.colorbar(points, ax=ax, label="harvested energy [Wh/day]")
+    fig.colorbar(points, ax=ax, label=what)
     ax.set_aspect("equal")
+    ax.margins(0.05)
     ax.autoscale_view()
-    ax.set_xlabel("x [m]")
+    ax.set_xlabel("x [m] (network coordinates)")
     ax.set_ylabel("y [m]")
-    ax.set_title(title or "Bumps coloured by daily yield")
-    return _save(fig, path)
+    ax.set_title(title or f"Bumps coloured by {what}")
+    place_labels(ax, xs, ys, labels, marker_radius_pt=5.5)
+    return fig
+
+
+def plot_network_map(net_file: str | Path, bumps: pd.DataFrame, energy_kwh_per_day: pd.Series, path: str | Path,
+                     *, title: str = "", what: str = "delivered energy, P50 [kWh/day]") -> Path:
+    """:func:`network_map` written to ``path`` (PNG)."""
+    return _save(network_map(net_file, bumps, energy_kwh_per_day, title=title, what=what), path)

@@ -27,10 +27,14 @@ import pyarrow.parquet as pq
 from sbeh_yield.budgets.calendar_year import year_hours_csv
 from sbeh_yield.errors import InputError
 from sbeh_yield.io import atomic_path
+from sbeh_yield.output.geojson import write_bumps
+from sbeh_yield.output.headline import headline
 from sbeh_yield.output.parquet import write_parquet
 from sbeh_yield.output.report_inputs import report_inputs, result_tables
 
 MANIFEST = "sbeh-yield-reports.json"
+#: The bumps for a GIS (written where the network has a projection).
+GEOJSON = "bumps.geojson"
 JOURNAL = ".sbeh-yield-commit.json"
 STAGING_PREFIX = ".staging-"
 #: Room asked of the output folder before a run [bytes]: the reports of a day of a 24-bump
@@ -43,10 +47,36 @@ PLOTS = ("daily_profile.png", "energy_by_class.png", "state_of_charge.png", "los
 
 # --- before the work ---------------------------------------------------------------------------
 
+def check_target(out: str | Path, *, source: str | Path | None = None, field: str = "out") -> Path:
+    """Refuse an output folder no report belongs in: ``""`` (it would be the current folder),
+    the file system's root, the home folder, or the input folder ``source`` itself (a scenario
+    folder: its reports would mix with its inputs). Returns ``Path(out)``."""
+    if str(out).strip() == "":
+        raise InputError("empty; name the output folder", field=field)
+    try:
+        where = Path(out).expanduser().resolve()
+        home = Path.home().resolve()
+    except (RuntimeError, OSError, KeyError):
+        where, home = Path(out).absolute(), None
+    if where == Path(where.anchor):
+        raise InputError(f"{out} is the file system's root; name a folder for the reports", field=field)
+    if home is not None and where == home:
+        raise InputError(f"{out} is your home folder; name a folder for the reports", field=field)
+    if source is not None:
+        try:
+            same = where == Path(source).resolve()
+        except (RuntimeError, OSError):
+            same = False
+        if same:
+            raise InputError(f"{out} is the input folder itself; name another folder for the reports", field=field)
+    return Path(out)
+
+
 def check_out(out: str | Path, names: Iterable[str], *, store: str | Path | None = None,
-              min_free_bytes: int = MIN_FREE_BYTES) -> Path:
-    """Check that ``out`` (and ``store``) can take the reports ``names``; raise a one-line InputError if not."""
-    out = Path(out)
+              min_free_bytes: int = MIN_FREE_BYTES, source: str | Path | None = None) -> Path:
+    """Check that ``out`` (and ``store``) can take the reports ``names`` (and is not a folder
+    :func:`check_target` refuses); raise a one-line InputError if not."""
+    out = check_target(out, source=source)
     _check_folder(out, "out")
     if store is not None:
         _check_folder(Path(store), "store")
@@ -104,13 +134,9 @@ def _manifest(out: Path) -> dict:
 # --- the leftovers of earlier runs --------------------------------------------------------------
 
 def _pid_alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
+    from sbeh_yield.lifeline import alive
+
+    return alive(pid)
 
 
 def recover(out: Path) -> None:
@@ -118,14 +144,10 @@ def recover(out: Path) -> None:
     if not out.is_dir():
         return
     journal = out / JOURNAL
-    if journal.exists():
-        try:
-            plan = json.loads(journal.read_text())
-        except ValueError:
-            plan = None
-        if plan and not _pid_alive(int(plan.get("pid", 0))):
-            _move_all(out, out / plan["staging"], plan["files"], plan.get("manifest", {}))
-            journal.unlink(missing_ok=True)
+    plan = _journal(out)
+    if plan is not None and not _pid_alive(plan["pid"]) and (out / plan["staging"]).is_dir():
+        _move_all(out, out / plan["staging"], plan["files"], plan.get("manifest", {}))
+        journal.unlink(missing_ok=True)
     for p in out.iterdir():
         if p.name.startswith(STAGING_PREFIX):
             pid = _pid_of(p.name[len(STAGING_PREFIX):])
@@ -140,6 +162,44 @@ def recover(out: Path) -> None:
                     p.unlink(missing_ok=True)
 
 
+def _journal(out: Path) -> dict | None:
+    """The pending commit of ``out`` (``pid``, ``staging``, ``files``, ``manifest``), or None:
+    no journal, or one that cannot be read (left for :func:`settle` to refuse)."""
+    try:
+        plan = json.loads((out / JOURNAL).read_text())
+        plan["pid"] = int(plan.get("pid", 0))
+        if not (isinstance(plan["staging"], str) and isinstance(plan["files"], list)
+                and Path(plan["staging"]).name == plan["staging"] and plan["staging"].startswith(STAGING_PREFIX)):
+            return None
+        return plan
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+        return None
+
+
+def settle(out: str | Path) -> Path:
+    """Make ``out`` safe to read: a commit its writer left half done is finished (the writer is
+    dead and its staging folder is there), else refused: one :class:`InputError` line (a writer
+    still moving files, a journal that cannot be read or finished). Every reader of a run's
+    ``--out`` calls this first, so it never reads two runs' reports mixed."""
+    out = Path(out)
+    if not (out / JOURNAL).exists():
+        return out
+    plan = _journal(out)
+    if plan is not None and _pid_alive(plan["pid"]) and plan["pid"] != os.getpid():
+        raise InputError(f"a run (pid {plan['pid']}) is moving its reports into place; read them when it "
+                         "has finished", file=out / JOURNAL)
+    try:
+        recover(out)
+    except OSError as err:
+        raise InputError(f"the reports are half moved and cannot be completed here ({err.strerror}); "
+                         "run the command that wrote them again", file=out / JOURNAL) from None
+    if (out / JOURNAL).exists():
+        raise InputError("the reports are half moved and the rest of them is gone (the journal cannot be "
+                         "read or its staging folder is missing): they would mix two runs; run the command "
+                         "that wrote them again", file=out / JOURNAL)
+    return out
+
+
 def _pid_of(text: str) -> int | None:
     head = text.split("-", 1)[0]
     return int(head) if head.isdigit() else None
@@ -150,14 +210,23 @@ def _pid_of(text: str) -> int | None:
 def write_reports(result, out: str | Path, *, plots: bool = True, logs: dict[str, str] | None = None,
                   quiet: bool = False, irradiation: str | Path | None = None) -> list[Path]:
     """Write every report of ``result`` (its :meth:`~sbeh_yield.results.Result.tables`), the year's hourly
-    series as CSV (``year_hourly.csv``, where there is one), its plots and ``logs`` (``{file name: text}``)
+    series as CSV (``year_hourly.csv``, where there is one), ``bumps.geojson``, its plots and ``logs`` (``{file name: text}``)
     into ``out``, all together; returns the final paths. ``irradiation``: the weather file of the solar
     comparison (default: the scenario's ``[weather] file``, else clear sky)."""
     def extra(folder: Path) -> list[Path]:
-        paths = _year_csv(result, folder)
+        paths = _geojson(result, folder) + _year_csv(result, folder)
         return paths + (_plots(result, folder) + [_page(result, folder, irradiation)] if plots else [])
 
     return write_tables(result.tables(), out, provenance=result.provenance, extra=extra, logs=logs, quiet=quiet)
+
+
+def _geojson(result, folder: Path) -> list[Path]:
+    """``bumps.geojson`` (WGS 84) where the result has a scenario whose network has a projection."""
+    scenario = getattr(result, "scenario", None)
+    if scenario is None:
+        return []
+    path = write_bumps(headline(result_tables(result)), scenario.bumps, scenario.net_file, folder / GEOJSON, result.provenance)
+    return [] if path is None else [path]
 
 
 #: The year's hourly series for SAM and pvlib (:func:`sbeh_yield.budgets.calendar_year.year_hours_csv`).
@@ -216,7 +285,17 @@ def write_tables(tables: dict, out: str | Path, *, provenance: dict, units: dict
         _move_all(out, staging, names, manifest)
         (out / JOURNAL).unlink(missing_ok=True)
     finally:
-        shutil.rmtree(staging, ignore_errors=True)
+        plan = _journal(out)
+        mine = plan is not None and plan["pid"] == os.getpid() and plan["staging"] == staging.name
+        if mine:
+            try:  # interrupted while moving: finish the commit (renames only), never leave it half done
+                _move_all(out, staging, plan["files"], plan["manifest"])
+                (out / JOURNAL).unlink()
+                mine = False
+            except OSError:  # the next run (or reader) finishes it from the staging folder kept here
+                pass
+        if not mine:
+            shutil.rmtree(staging, ignore_errors=True)
     return [out / n for n in names]
 
 
@@ -264,11 +343,37 @@ def _plots(result, folder: Path) -> list[Path]:
             paths.append(plot_month_hour(first_design(month_hour), folder / "month_hour.png"))
     scenario = getattr(result, "scenario", None)
     if scenario is not None:
-        energy = sub["summary"].set_index("bump_id")["energy_delivered_wh_mean"]
-        what = "" if first == (None, None) else f" ({first[1]}, {first[0]})"
-        paths.append(pl.plot_network_map(scenario.net_file, scenario.bumps, energy, folder / "network_map.png",
-                                         title=f"{scenario.name}: delivered energy per bump [Wh/day]{what}"))
+        paths.append(_network_map(result, scenario, first, folder))
     return paths
+
+
+def _network_map(result, scenario, first: tuple, folder: Path) -> Path:
+    """``network_map.png``: the headline's delivered P50 per bump [kWh/day] (the terminal's and the
+    page's number) of the first design and day type, and what "a day" is in this run."""
+    from sbeh_yield.output import plots as pl
+
+    table = headline(result_tables(result))  # the terminal's table (sbeh_yield.results.bump_table)
+    for key, value in zip(("design", "day_type"), first):
+        if key in table:
+            table = table[table[key] == value]
+    energy = table.groupby("bump_id")["energy_delivered_kwh_per_day_p50"].first()
+    what = "" if first == (None, None) else f" ({first[1]}, {first[0]})"
+    return pl.plot_network_map(scenario.net_file, scenario.bumps, energy, folder / "network_map.png",
+                               title=f"{scenario.name}: delivered energy per bump, P50{what}\n{_day_basis(result)}",
+                               what="delivered energy, P50 [kWh/day]")
+
+
+def _day_basis(result) -> str:
+    """What a day is in this result's per-day figures (one line for a figure's title)."""
+    window = getattr(result, "window", None)
+    begin, end = result.provenance.get("begin_s"), result.provenance.get("end_s")
+    hours = (float(end) - float(begin)) / 3600.0 if begin is not None and end is not None else None
+    if window is not None and len(window) and "profile" in window:
+        return (f"per day: the simulated {hours:.3g} h window expanded to a day by the hourly profile "
+                f"'{window['profile'].iloc[0]}'")
+    if hours is not None and hours < 23.999:
+        return f"per day: the simulated {hours:.3g} h scaled to 24 h"
+    return "per day: the mean of the simulated days"
 
 
 def _reference(summary) -> tuple:
@@ -281,6 +386,8 @@ def _reference(summary) -> tuple:
 def report_names(result_kind: Callable | type, plots: bool) -> list[str]:
     """File names a result kind writes (for :func:`check_out` before the work)."""
     names = [f"{n}.parquet" for n in result_kind.REPORTS] + (["sumo.log"] if hasattr(result_kind, "sumo_log") else [])
+    if "scenario" in getattr(result_kind, "__dataclass_fields__", {}):
+        names.append(GEOJSON)
     if "year_hourly" in result_kind.REPORTS:
         names.append(YEAR_CSV)
     if plots:
@@ -288,4 +395,4 @@ def report_names(result_kind: Callable | type, plots: bool) -> list[str]:
     return names
 
 
-__all__ = ["check_out", "write_reports", "write_tables", "recover", "report_names", "MANIFEST"]
+__all__ = ["check_out", "check_target", "settle", "write_reports", "write_tables", "recover", "report_names", "MANIFEST"]

@@ -29,7 +29,6 @@ from __future__ import annotations
 import math
 import re
 import shutil
-import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass, field, replace
 from functools import lru_cache
@@ -39,11 +38,13 @@ from typing import Callable
 import numpy as np
 import pandas as pd
 
+from sbeh_yield import lifeline
 from sbeh_yield.traffic import netprep
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.validate import check_period, check_seed
 from sbeh_yield.paths import data_dir
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
+from sbeh_yield.output.reprs import Summary
 from sbeh_yield.chain import ModelChain, bump_designs
 from sbeh_yield.inputs import vehicles
 from sbeh_yield.inputs.scenario import Scenario, load_scenario, read_bumps
@@ -158,7 +159,7 @@ def simulate(scenario, prepared: netprep.Prepared, seed: int, *, begin_s: float 
     begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
                               scenario.end_s if end_s is None else end_s)
     classes = vehicles.load_vehicle_classes() if classes is None else classes
-    work = Path(tempfile.mkdtemp(prefix="sbeh-costs-"))
+    work = lifeline.mkdtemp("costs")
     try:
         out_file = work / "instant.xml"
         det_file = traffic.write_detectors(prepared.detectors, work / "det.add.xml", out_file)
@@ -319,8 +320,8 @@ def cost_table(base: SimOutput, bumped: SimOutput, bumps: pd.DataFrame, designs:
     return t[cols]
 
 
-@dataclass
-class CostResult:
+@dataclass(repr=False)
+class CostResult(Summary):
     """Per-bump costs, the unattributed remainder, and both runs' trips."""
 
     costs: pd.DataFrame
@@ -328,6 +329,10 @@ class CostResult:
     base: SimOutput
     bumped: SimOutput
     provenance: dict = field(default_factory=dict)
+
+    def _summary_head(self) -> str:
+        return (f"{self.provenance.get('scenario', '')}, {len(self.costs)} bump(s), trips "
+                f"{len(self.base.trips):,} without and {len(self.bumped.trips):,} with the bumps")
 
 
 def bump_costs(scenario_dir, *, seed: int | None = None, begin_s: float | None = None,
