@@ -172,7 +172,9 @@ def test_the_same_peak_without_a_start_is_reported_as_its_window_unexpanded(peak
     from sbeh_yield.results import bump_table
 
     table = bump_table(run)
-    assert "kwh_per_day" not in table and (table["kwh_in_window"] > 0).all()
+    assert table["energy_delivered_kwh_per_day_p50"].isna().all() and table["vehicles_per_day"].isna().all()
+    assert (table["energy_delivered_kwh_in_window"] > 0).all() and (table["basis"] == "window").all()
+    assert table["vehicles_in_window"].to_numpy() == pytest.approx(w["window_vehicles"].to_numpy())
     print_bump_table(table)
     text = capsys.readouterr().out
     assert "not expanded to a day" in text and "--start" in text
@@ -184,7 +186,8 @@ def test_the_report_of_an_unexpanded_window_says_so_and_scales_nothing(peak_tmp,
     run = _peak(peak_tmp, None)
     write_reports(run, tmp_path)
     html = (tmp_path / "report.html").read_text()
-    assert "not expanded to a day" in html and "kWh in the window" in html
+    assert "not expanded to a day" in html and "delivered in the simulated window [kWh]" in html
+    assert "delivered P50 [kWh/day]" not in html
     window_kwh = run.daily.groupby("bump_id")["energy_delivered_wh"].sum().max() / 1000.0
     assert window_kwh > 0
 
