@@ -43,6 +43,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 
+from sbeh_yield.inputs.clock import REFERENCE_DATE
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.sumotools import open_maybe_gz as _open, run_tool as _run, run_tools as _run_all
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number
@@ -477,6 +478,12 @@ file = "bumps.csv"
 
 [run]
 seeds = [{demand.seed}]
+
+[clock]
+# The build's simulation clock: second 0 is midnight, the window starts at {demand.begin_hour:02d}:00.
+# The date is the product's reference date and the zone UTC: state the site's (e.g. "Europe/Berlin").
+start = "{REFERENCE_DATE.isoformat()}T00:00"
+timezone = "UTC"
 """ + extra
 
 
