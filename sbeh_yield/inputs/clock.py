@@ -28,9 +28,6 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 from zoneinfo import ZoneInfo, ZoneInfoNotFoundError
 
-import numpy as np
-import pandas as pd
-
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.tomlio import check_keys
 
@@ -56,7 +53,7 @@ class Clock:
     option, or the assumption); ``assumed`` is True for the reference-date default.
     """
 
-    start: pd.Timestamp
+    start: "pd.Timestamp"
     timezone: str
     country: str | None = None
     subdivision: str | None = None
@@ -78,9 +75,12 @@ class Clock:
         naive = dt.datetime.combine(date, self.start.tz_localize(None).time())
         return replace(self, start=_localize(naive, self.timezone, None, "start"))
 
-    def timestamps(self, time_s) -> pd.DatetimeIndex:
+    def timestamps(self, time_s) -> "pd.DatetimeIndex":
         """Tz-aware local times of simulation times ``time_s`` [s] (elapsed time: a DST change
         inside the period shifts the wall clock, not the instants)."""
+        import numpy as np
+        import pandas as pd
+
         t = np.asarray(time_s, dtype=float)
         utc = self.start.tz_convert("UTC")
         return pd.DatetimeIndex(utc + pd.to_timedelta(t, unit="s")).tz_convert(self.timezone)
@@ -145,6 +145,8 @@ def override(clock: Clock | None, start=None, timezone=None, country=None, *, sc
 def assumed_clock(begin_s: float, end_s: float) -> Clock | None:
     """The clock of a scenario that states none: midnight of :data:`REFERENCE_DATE` (UTC) for a
     period of whole days from 0 s; None for a shorter window (it has no clock)."""
+    import pandas as pd
+
     if not (begin_s % 86400.0 == 0.0 and (end_s - begin_s) % 86400.0 == 0.0 and end_s > begin_s):
         return None
     start = pd.Timestamp(dt.datetime.combine(REFERENCE_DATE, dt.time())).tz_localize(REFERENCE_TIMEZONE)
@@ -189,9 +191,11 @@ def _start(value, file, field) -> tuple[dt.datetime, dt.timedelta | None]:
     return moment.replace(tzinfo=None), offset
 
 
-def _localize(naive: dt.datetime, tz: str, offset, field: str, file=None) -> pd.Timestamp:
+def _localize(naive: dt.datetime, tz: str, offset, field: str, file=None) -> "pd.Timestamp":
     """``naive`` local time in ``tz``; a time the zone skips or repeats (a DST change) is refused,
     and an offset in the text must be the zone's at that time."""
+    import pandas as pd  # the clock's module stays light: the CLI parser imports it (osm)
+
     try:
         stamp = pd.Timestamp(naive).tz_localize(tz, ambiguous="raise", nonexistent="raise")
     except Exception as err:  # pytz/zoneinfo: NonExistentTimeError, AmbiguousTimeError
