@@ -34,6 +34,7 @@ from pathlib import Path
 from typing import Callable
 
 from sbeh_yield.hashing import file_sha256, text_digest
+from sbeh_yield.errors import InputError
 
 #: Name of the record written last into every entry.
 DIGESTS = "digests.json"
@@ -328,7 +329,6 @@ def clear(where: Path | None = None) -> int:
     then its folder if empty) and its own leftovers (``.part`` builds, ``.damaged-`` entries);
     nothing else. Returns how many entries were removed. A folder that is not this product's
     cache (:func:`is_ours`) is refused with an :class:`~sbeh_yield.errors.InputError`."""
-    from sbeh_yield.errors import InputError
 
     base = Path(where) if where is not None else current_root()
     if not base.exists():

@@ -84,7 +84,7 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
 LAYERS = ("ground", "inputs", "traffic", "harvest", "budgets", "chain", "output", "studies", "results",
           "batch", "api", "cli")
 #: Modules of the ground layer: errors, files, hashes, the cache, bounds and the column registry.
-GROUND = {"errors", "paths", "hashing", "io", "cache", "bounds", "columns", "sumo"}
+GROUND = {"errors", "paths", "hashing", "io", "folders", "cache", "lifeline", "bounds", "columns", "sumo"}
 #: Libraries worth loading only where they are used (compile or start-up cost, optional extras).
 HEAVY = ("numba", "libsumo", "traci", "matplotlib", "scipy", "dask", "distributed", "pvlib")
 #: The start-up boundary: ``sbeh-yield``'s parser and ``import sbeh_yield`` load no pandas

@@ -21,7 +21,7 @@ from sbeh_yield import columns
 from sbeh_yield.batch.units import Unit
 from sbeh_yield.io import share_mode
 from sbeh_yield.output.parquet import write_parquet
-from sbeh_yield.output.reports import recover
+from sbeh_yield.folders import recover
 
 #: The tables of one unit, each a Parquet file in its store folder.
 PARTS = columns.UNIT_PARTS

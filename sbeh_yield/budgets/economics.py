@@ -58,6 +58,7 @@ from sbeh_yield import bounds
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, need_source, number, table, text
 from sbeh_yield.paths import data_dir
 from sbeh_yield.budgets.sizing import load_devices
+from sbeh_yield.inputs.csvtable import read_text
 
 #: The numbers of each table of ``costs.toml``; their hard limits (what is physically or
 #: financially meaningful) are ``bounds.BOUNDS["costs.<table>.<key>"]``, their plausible ranges the file's ``[ranges]``.
@@ -352,7 +353,6 @@ def read_monthly_irradiation(path: str | Path) -> pd.DataFrame:
     """
     import io
 
-    from sbeh_yield.inputs.csvtable import read_text
 
     path = Path(path)
     text = read_text(path)  # missing, not UTF-8, a control character: one line naming the line

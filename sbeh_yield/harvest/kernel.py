@@ -25,10 +25,12 @@ profile input is linear in time. So:
   one (nearly simultaneous events in the right order);
 * the right-hand side and the event functions are written on scalars, not on the scratch
   arrays: numba keeps the stages in registers (benchmarks/README.md has the figures);
-* what every step runs (the RK4 stages, the event functions, the step's peak speed) is inlined
-  at numba's IR level (``inline="always"``), each at one site (the three later RK4 stages are one
-  loop around one right-hand side: numba compiles it once, LLVM unrolls it); what only an event
-  runs (:func:`_mode_start`, :func:`_settle`, :func:`_switch`, :func:`_redo_to_event`, the root
+* what every step runs (the RK4 stages and the rates at the step's end, the event functions, the
+  step's peak speed) is inlined at numba's IR level (``inline="always"``) at one site each: the
+  RK4 stages are one loop around one right-hand side (numba compiles it once, LLVM unrolls it),
+  a new mode's rates and events are a step of zero length (:func:`_mode_start`), the grazing
+  check and the interpolant share one compiled copy of the event functions (:func:`_events_of`);
+  what only an event runs (:func:`_settle`, :func:`_switch`, :func:`_redo_to_event`, the root
   finders, the stop and clutch impacts, the rated chain's pieces) is a call;
 * energy terms (electrical, mechanical, tire work) integrated as extra RK4 states, impact
   losses booked exactly at each impact;
@@ -528,40 +530,39 @@ def _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, g, f_known):
 
 
 @njit(cache=True, inline="always")
-def _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, out):
-    """One classical RK4 step of size h from (s, t) with first stage f0 given; result in out.
+def _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, out, f1):
+    """One classical RK4 step of size h from (s, t) with first stage f0 given: the state in ``out``
+    and the rates there in ``f1``; returns ``(mid-step, end)`` tire forces on the cover [N] (the
+    mean of the two mid-step stages' and the end's).
 
-    Returns the mean of the tire forces on the cover at the two mid-step stages (a mid-step
-    value for the grazing check of the enveloping tire). The three later stages are one loop
-    around one right-hand side (LLVM unrolls it; numba compiles the right-hand side once)."""
+    The three later stages and the rates at the end are one loop around one right-hand side
+    (LLVM unrolls it; numba compiles the right-hand side once)."""
     hh = 0.5 * h
     x0, x1, x2, x3, x4, x5, x6 = s[S_YS], s[S_VS], s[S_YU], s[S_VU], s[S_XB], s[S_VB], s[S_W]
     k = (f0[0], f0[1], f0[2], f0[3], f0[4], f0[5], f0[6], f0[7], f0[8], f0[9], 0.0)
     acc = k
     f_mid = 0.0
-    for stage in range(3):
-        a = h if stage == 2 else hh
-        k = _rates(x0 + a * k[0], x1 + a * k[1], x2 + a * k[2], x3 + a * k[3], x4 + a * k[4],
-                   x5 + a * k[5], x6 + a * k[6], t + a, c, mmr, contact, cover, engaged, sgn, veh, patch)
+    for stage in range(4):
+        if stage < 3:
+            a = h if stage == 2 else hh
+            k = _rates(x0 + a * k[0], x1 + a * k[1], x2 + a * k[2], x3 + a * k[3], x4 + a * k[4],
+                       x5 + a * k[5], x6 + a * k[6], t + a, c, mmr, contact, cover, engaged, sgn, veh, patch)
+        else:
+            h6 = h / 6.0
+            for i in range(N_STATE):
+                out[i] = s[i] + h6 * acc[i]
+            k = _rates(out[S_YS], out[S_VS], out[S_YU], out[S_VU], out[S_XB], out[S_VB], out[S_W], t + h, c, mmr,
+                       contact, cover, engaged, sgn, veh, patch)
+            for i in range(N_STATE):
+                f1[i] = k[i]
+            break
         wgt = 1.0 if stage == 2 else 2.0
         acc = (acc[0] + wgt * k[0], acc[1] + wgt * k[1], acc[2] + wgt * k[2], acc[3] + wgt * k[3],
                acc[4] + wgt * k[4], acc[5] + wgt * k[5], acc[6] + wgt * k[6], acc[7] + wgt * k[7],
                acc[8] + wgt * k[8], acc[9] + wgt * k[9], 0.0)
         if stage < 2:
             f_mid += 0.5 * k[N_STATE]
-    h6 = h / 6.0
-    for i in range(N_STATE):
-        out[i] = s[i] + h6 * acc[i]
-    return f_mid
-
-
-@njit(cache=True)
-def _mode_start(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0, g0):
-    """The rates ``f0`` and the event functions ``g0`` at ``(s, t)`` in a new mode; returns the tire
-    force on the cover there [N] (called at events only)."""
-    f_tc0 = _deriv(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0)
-    _events(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, g0, f_tc0)
-    return f_tc0
+    return f_mid, k[N_STATE]
 
 
 @njit(cache=True)
@@ -569,10 +570,27 @@ def _advance(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, s1, 
     """One RK4 step of ``h`` [s] from ``(s, t)`` into ``s1``, with the rates ``f1`` and the event
     functions ``g1`` at its end; returns ``(mid-step, end)`` tire forces on the cover [N] (the one
     site of the step's code: the full step and its redo to an event share it)."""
-    f_mid = _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, s1)
-    f_tc1 = _deriv(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, f1)
+    f_mid, f_tc1 = _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, s1, f1)
     _events(s1, t + h, c, mmr, contact, cover, engaged, sgn, veh, patch, g1, f_tc1)
     return f_mid, f_tc1
+
+
+@njit(cache=True)
+def _mode_start(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0, g0, s1):
+    """The rates ``f0`` and the event functions ``g0`` at ``(s, t)`` in a new mode; returns the tire
+    force on the cover there [N]. A step of zero length: its end is its start (``s1``: scratch),
+    so the one site of the step's code serves (called at events only)."""
+    for i in range(N_STATE):
+        f0[i] = 0.0
+    f_tc0 = _advance(s, f0, t, 0.0, c, mmr, contact, cover, engaged, sgn, veh, patch, s1, f0, g0)[1]
+    return f_tc0
+
+
+@njit(cache=True)
+def _events_of(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f_known):
+    """:func:`_events_x` as a call: the interpolant's and the grazing check's evaluations share
+    one compiled copy (they run at a few points per step, the step's own events inline)."""
+    return _events_x(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f_known)
 
 
 @njit(cache=True, inline="always")
@@ -591,7 +609,7 @@ def _hermite(s0, f0, s1, f1, h, theta, i):
 def _event_at(k, x, s0, f0, s1, f1, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, g):
     """Event function k on the step's cubic Hermite interpolant at fraction x (``g`` gets all of them)."""
     # the event functions read only these components
-    r = _events_x(_hermite(s0, f0, s1, f1, h, x, S_YU), _hermite(s0, f0, s1, f1, h, x, S_XB),
+    r = _events_of(_hermite(s0, f0, s1, f1, h, x, S_YU), _hermite(s0, f0, s1, f1, h, x, S_XB),
                   _hermite(s0, f0, s1, f1, h, x, S_VB), _hermite(s0, f0, s1, f1, h, x, S_W), t + x * h, c, mmr,
                   contact, cover, engaged, sgn, veh, patch, np.nan)
     for j in range(N_EVENTS):
@@ -732,7 +750,7 @@ def _first_event(s, f0, s1, f1, g0, g1, f_tc0, f_mid, f_tc1, t, h, c, mmr, conta
     gb = ga
     for end in range(2):
         x, r, sign = (s, f0, 1.0) if end == 0 else (s1, f1, -1.0)
-        gx = _events_x(x[S_YU] + sign * h * r[S_YU], x[S_XB] + sign * h * r[S_XB], x[S_VB] + sign * h * r[S_VB],
+        gx = _events_of(x[S_YU] + sign * h * r[S_YU], x[S_XB] + sign * h * r[S_XB], x[S_VB] + sign * h * r[S_VB],
                        x[S_W] + sign * h * r[S_W], t + h if end == 0 else t, c, mmr, contact, cover, engaged, sgn,
                        veh, patch, fa if end == 0 else fb)
         if end == 0:
@@ -1378,7 +1396,7 @@ def _simulate_axle(dp, mmr, t_arr, V, ap, t_next, carry, out, step_per_omega, tr
             contact, cover, engaged, sgn, clamped, loss = _settle(s, t, c, mmr, contact, cover, engaged, sgn, veh,
                                                                   patch, clamped)
             impact += loss
-            f_tc0 = _mode_start(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0, g0)
+            f_tc0 = _mode_start(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0, g0, s1)
         if veh:
             acc = abs(f0[S_VS])
             if acc > peak_acc:

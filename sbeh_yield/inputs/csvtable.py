@@ -17,6 +17,7 @@ import pandas as pd
 
 from sbeh_yield.errors import InputError
 from sbeh_yield.io import atomic_path
+from sbeh_yield.inputs.tomlio import control_character, utf8
 
 #: Column holding each row's line number in the file (1-based).
 LINE = "_line"
@@ -31,7 +32,6 @@ def is_comment(line: str) -> bool:
 def read_text(path: Path) -> str:
     """A UTF-8 text file's content (a byte-order mark dropped); one-line errors naming the file
     (and the line: bytes that are not UTF-8, a control character such as NUL)."""
-    from sbeh_yield.inputs.tomlio import control_character, utf8
 
     try:
         data = Path(path).read_bytes()

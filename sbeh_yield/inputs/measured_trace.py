@@ -50,6 +50,7 @@ import pandas as pd
 
 from sbeh_yield import columns
 from sbeh_yield.errors import InputError
+from sbeh_yield.inputs.csvtable import read_text
 
 #: Measured signals a trace may carry, with their units (from the column registry).
 SIGNAL_UNITS = {name: columns.VARIABLES[name].unit
@@ -98,7 +99,6 @@ def read_trace(path: str | Path, signals: Sequence[str] | None = None, *, signal
     path = Path(path)
     if path.suffix.lower() in (".parquet", ".pq"):
         return _read_parquet(path, signals, signals_field)
-    from sbeh_yield.inputs.csvtable import read_text
 
     text = read_text(path)
     numbered = [(i + 1, line) for i, line in enumerate(text.splitlines())

@@ -524,7 +524,7 @@ def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand
     from sbeh_yield.inputs.csvtable import write_csv_table
     from sbeh_yield.inputs.scenario import load_scenario
 
-    from sbeh_yield.output.reports import check_target
+    from sbeh_yield.folders import check_target
 
     extract, out = Path(extract).resolve(), check_target(out, field="--out").resolve()
     demand.check()

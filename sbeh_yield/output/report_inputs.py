@@ -15,6 +15,7 @@ from typing import Mapping
 import pandas as pd
 
 from sbeh_yield.errors import InputError
+from sbeh_yield.folders import settle
 from sbeh_yield.output.parquet import read_provenance, read_units
 from sbeh_yield.budgets import economics as ec, losses as lo
 from sbeh_yield.budgets.assessment import monthly
@@ -41,8 +42,6 @@ def folder_tables(out_dir: str | Path) -> tuple[dict[str, pd.DataFrame], dict]:
     ``daily.parquet`` must exist; the others are read when present. A column whose ``unit``
     metadata differs from the one expected is an :class:`InputError` naming file and column.
     """
-    from sbeh_yield.output.reports import settle
-
     out = Path(out_dir)
     if not out.is_dir():
         raise InputError("not a folder", file=out)

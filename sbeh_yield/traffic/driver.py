@@ -47,6 +47,7 @@ from typing import TYPE_CHECKING, Callable, Iterable
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.scenario import open_xml
 from sbeh_yield.traffic import netprep
+from sbeh_yield import lifeline
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -366,7 +367,6 @@ def _session_child(conn, session: _Session, parent_pid: int | None = None) -> No
     """The forked SUMO: run the session, send each chunk's time and the result (or the error)."""
     import signal
 
-    from sbeh_yield import lifeline
 
     lifeline.die_with_parent(os.getppid() if parent_pid is None else parent_pid)  # no orphan after a kill -9
     signal.signal(signal.SIGTERM, signal.SIG_DFL)  # the parent kills it; no Python handler
