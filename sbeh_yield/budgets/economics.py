@@ -59,7 +59,6 @@ from sbeh_yield import bounds
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, need_source, number, table, text
 from sbeh_yield.paths import data_dir
 from sbeh_yield.budgets.sizing import load_devices
-from sbeh_yield.inputs.csvtable import read_text
 
 #: The numbers of each table of ``costs.toml``; their hard limits (what is physically or
 #: financially meaningful) are ``bounds.BOUNDS["costs.<table>.<key>"]``, their plausible ranges the file's ``[ranges]``.
