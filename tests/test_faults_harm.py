@@ -85,10 +85,13 @@ def forge(entry: Path, name: str, data: bytes) -> None:
     (entry / cache.DIGESTS).write_text(json.dumps(rec, indent=1, sort_keys=True))
 
 
-def traffic_cli(scenario: Path, out: Path, capsys) -> pd.DataFrame:
-    assert main(["traffic", str(scenario), "--out", str(out), "-q"]) == 0, capsys.readouterr().err
-    capsys.readouterr()
-    return pd.read_parquet(out / "crossings.parquet")
+def traffic_cli(scenario: Path, out: Path, capsys, quiet: bool = True) -> pd.DataFrame | tuple[pd.DataFrame, str]:
+    """``sbeh-yield traffic`` (with ``-q`` unless ``quiet`` is False: then also its stderr)."""
+    assert main(["traffic", str(scenario), "--out", str(out), *(["-q"] if quiet else [])]) == 0, \
+        capsys.readouterr().err
+    err = capsys.readouterr().err
+    frame = pd.read_parquet(out / "crossings.parquet")
+    return frame if quiet else (frame, err)
 
 
 # --- 2. never destroy or run what the product did not make ---------------------------------------
@@ -134,9 +137,9 @@ def test_a_forged_configuration_is_discarded_before_sumo_runs(own_cache, tmp_pat
     forge(cfg.parent, cfg.name, text.replace(
         "</configuration>", f'<output><summary-output value="{elsewhere}"/></output></configuration>').encode())
     assert cache.damage(cfg.parent) is not None
-    with pytest.warns(cache.CacheWarning, match="not what this product recorded") as caught:
-        again = traffic_cli(road, tmp_path / "b", capsys)
-    assert len([w for w in caught if issubclass(w.category, cache.CacheWarning)]) == 1
+    # warnings go through logging, one line each on stderr (silenced by -q: this run has none)
+    again, err = traffic_cli(road, tmp_path / "b", capsys, quiet=False)
+    assert err.count("not what this product recorded") == 1, err
     assert not elsewhere.exists()
     assert cfg.read_text() == text
     pd.testing.assert_frame_equal(clean, again)
@@ -147,8 +150,8 @@ def test_forged_routes_are_discarded_before_sumo_reads_them(own_cache, tmp_path,
     clean = traffic_cli(road, tmp_path / "a", capsys)
     (routes,) = list((own_cache / "routes").glob("*/road.rou.xml"))
     forge(routes.parent, routes.name, routes.read_bytes().replace(b'vehsPerHour="600"', b'vehsPerHour="60"'))
-    with pytest.warns(cache.CacheWarning, match="not what this product recorded"):
-        again = traffic_cli(road, tmp_path / "b", capsys)
+    again, err = traffic_cli(road, tmp_path / "b", capsys, quiet=False)
+    assert err.count("not what this product recorded") == 1, err
     pd.testing.assert_frame_equal(clean, again)  # the forged demand (a tenth) never ran
 
 
@@ -287,7 +290,7 @@ def test_a_fallback_cache_is_warned_once_per_run(tmp_path):
     env = _env(tmp_path, SBEH_YIELD_CACHE=str(blocker / "cache"))
     env.pop(cache.NOTED_ENV, None)
     res = subprocess.run([sys.executable, "-m", "sbeh_yield", "run", str(road), "--out", str(tmp_path / "out"),
-                          "--workers", "2", "--seeds", "2", "--no-plots", "-q"], env=env, capture_output=True,
+                          "--workers", "2", "--seeds", "2", "--no-plots"], env=env, capture_output=True,
                          text=True)
     assert res.returncode == 0, res.stderr
     assert res.stderr.count("cannot use the cache folder") == 1, res.stderr
