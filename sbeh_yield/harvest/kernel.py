@@ -544,6 +544,8 @@ def _rk4(s, f0, t, h, c, mmr, contact, cover, engaged, sgn, veh, patch, out, f1)
     f_mid = 0.0
     for stage in range(4):
         if stage < 3:
+            if h == 0.0:
+                continue   # a step of zero length (a new mode's start): only the rates at its end
             a = h if stage == 2 else hh
             k = _rates(x0 + a * k[0], x1 + a * k[1], x2 + a * k[2], x3 + a * k[3], x4 + a * k[4],
                        x5 + a * k[5], x6 + a * k[6], t + a, c, mmr, contact, cover, engaged, sgn, veh, patch)
