@@ -246,6 +246,9 @@ def test_hourly_and_daily_carry_tz_aware_timestamps(day_run):
 
     assert read_units(out / "hourly.parquet")["hour_start_local"] == "datetime[tz]"
     assert run.provenance["clock"]["timezone"] == "Europe/Rome"
+    for name in ("classes", "losses"):  # every table with a day has its date
+        days = pd.read_parquet(out / f"{name}.parquet")
+        assert (days["day_start_local"] == pd.Timestamp("2026-03-10", tz="Europe/Rome")).all(), name
 
 
 def test_the_year_export_loads_in_pandas_tz_aware_and_sums_to_the_annual_table(day_run):

@@ -217,7 +217,9 @@ def _env(tmp_path: Path, **extra) -> dict:
 @pytest.mark.parametrize("engine", ["local", pytest.param("dask", marks=pytest.mark.skipif(
     __import__("importlib").util.find_spec("distributed") is None, reason="no Dask"))])
 def test_kill_9_of_a_pooled_run_leaves_no_process_and_no_folder(tmp_path, engine):
-    road = make_road(tmp_path / "road", vph=1200, end_s=900, sim_end_s=900)
+    # an hour of traffic: long enough that both workers are still in SUMO when they are seen (the
+    # run is killed then; a quarter of an hour could end first on a fast machine)
+    road = make_road(tmp_path / "road", vph=1200, end_s=3600, sim_end_s=3600)
     env = _env(tmp_path, SBEH_YIELD_CACHE=str(tmp_path / "cache"))
     tmp = Path(env["TMPDIR"])
     proc = subprocess.Popen([sys.executable, "-m", "sbeh_yield", "run", str(road), "--out", str(tmp_path / "out"),

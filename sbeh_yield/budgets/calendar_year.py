@@ -25,9 +25,11 @@ import pandas as pd
 
 from sbeh_yield.inputs.calendar import YearCalendar
 
-#: The timestamp column each table gets, and the simulation-clock column it is made from.
+#: The timestamp column each table gets, and the simulation-clock column it is made from (``soc``
+#: has none: its days are the sizing's repeats of a simulated day, not dates).
 STAMPS = {"crossings": ("time_local", "time_s"), "axles": ("time_local", "time_s"),
           "hourly": ("hour_start_local", "hour_start_s"), "daily": ("day_start_local", "day"),
+          "classes": ("day_start_local", "day"), "losses": ("day_start_local", "day"),
           "window": ("window_begin_local", "window_begin_s")}
 _ENERGIES = ("energy_wh", "energy_delivered_wh")
 
