@@ -36,6 +36,9 @@ from sbeh_yield.budgets import energy as budget
 from sbeh_yield.budgets.annual import annual_budget
 from sbeh_yield.budgets.demand_fit import demand_fit
 from sbeh_yield.chain import ModelChain, bump_designs, check_drive
+from sbeh_yield.harvest import compiling
+from sbeh_yield.harvest.axles import harvest
+from sbeh_yield.inputs.vehicles import default_tire
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import code_digest, text_digest
 from sbeh_yield.inputs import daytypes
@@ -287,6 +290,9 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
                                  engine=getattr(runner, "name", type(runner).__name__), code=code_digest())
         bar = BatchProgress(todo, total_units=len(units)) if progress is True else None
         report = bar if progress is True else (progress or None)
+        if isinstance(runner, eng.LocalEngine) and todo and not runner.runs_here(len(todo)) \
+                and not compiling.kernel_cached():
+            _compile_here(sets[choices[0]], drive, scenario)
         with _session(runner, len(todo)) as run_on:  # the units, then the assessment's tasks
             # where the workers see the store, each writes its units' partitions (the tables
             # need not travel, nor this process write them while the workers run)
@@ -383,6 +389,19 @@ def _demand_provenance(scenario) -> dict:
         if spec.counts.date:
             out["demand_counts_date"] = spec.counts.date
     return out
+
+
+def _compile_here(designs: dict, drive: str, scenario) -> None:
+    """On a fresh machine: compile the harvest kernel once in this process, before a pool starts,
+    so that its workers load it from numba's cache instead of each compiling it at once on the same
+    cores (the default tire, and the other one where the uncertainty re-harvests with it)."""
+    chain = ModelChain(designs, drive)
+    chain.warm_up()
+    if scenario.uncertainty is not None and scenario.uncertainty.model_form.get("tire_model") == "alternative":
+        bump, design = next(iter(designs.items()))
+        other = "enveloping" if default_tire() == "point" else "point"
+        harvest(pd.DataFrame({"bump_id": [bump], "time_s": [0.0], "speed_mps": [4.0], "axle_load_kg": [700.0],
+                              "axle_model": ["car-front"]}), design, drive, tire=other, source="warm-up axle")
 
 
 def _session(runner, n_units: int):

@@ -44,4 +44,17 @@ def notice(what: str) -> Iterator[None]:
         event.unregister("numba:compile", listener)
 
 
-__all__ = ["notice"]
+def kernel_cached() -> bool:
+    """Whether numba's cache holds compiled harvest kernels (its index file exists). Reads numba's
+    cache object (not a public API): if numba changes it, the answer is True, as before this check."""
+    import os
+
+    from sbeh_yield.harvest import kernel
+
+    try:
+        return os.path.exists(kernel._simulate_streams._cache._cache_file._index_path)
+    except AttributeError:
+        return True
+
+
+__all__ = ["notice", "kernel_cached"]
