@@ -24,27 +24,8 @@ def _module_name(path: Path) -> str:
 
 def _import_graph() -> dict[str, set[str]]:
     """Every module of the package -> the package modules it imports (at any level of the file)."""
-    modules = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
-    graph: dict[str, set[str]] = {m: set() for m in modules}
-    for name, path in modules.items():
-        package = name if path.name == "__init__.py" else name.rsplit(".", 1)[0]
-        for node in ast.walk(ast.parse(path.read_text())):
-            targets = []
-            if isinstance(node, ast.ImportFrom):
-                base = node.module or ""
-                if node.level:
-                    base = ".".join(package.split(".")[: len(package.split(".")) - node.level + 1] + ([base] if base else []))
-                subs = [f"{base}.{a.name}" for a in node.names if f"{base}.{a.name}" in modules]
-                # names that are not modules are attributes of the module ``base`` itself
-                targets = subs + ([base] if len(subs) < len(node.names) else [])
-            elif isinstance(node, ast.Import):
-                targets = [a.name for a in node.names]
-            for t in targets:
-                while t and t not in modules:
-                    t = t.rsplit(".", 1)[0] if "." in t else ""
-                if t and t != name:
-                    graph[name].add(t)
-    return graph
+    top, inner, _, typing = _imports_by_place()
+    return {m: top[m] | inner[m] | typing[m] for m in top}
 
 
 def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
@@ -100,12 +81,14 @@ def _layer(module: str) -> int | None:
     return 0 if parts[1] in GROUND else LAYERS.index(parts[1])
 
 
-def _imports_by_place() -> tuple[dict[str, set[str]], dict[str, set[str]], set[str]]:
+def _imports_by_place() -> tuple[dict[str, set[str]], dict[str, set[str]], set[str], dict[str, set[str]]]:
     """Module -> package modules imported at its top; module -> those imported inside functions;
-    the modules that load a heavy library at their top (or through a module that does)."""
+    the modules that load a heavy library at their top (or through a module that does); module ->
+    those imported for annotations only (``if TYPE_CHECKING:``)."""
     modules = {_module_name(p): p for p in PACKAGE.rglob("*.py")}
     top = {m: set() for m in modules}
     inner = {m: set() for m in modules}
+    typing = {m: set() for m in modules}
     heavy = set()
 
     def targets(node, name, path):
@@ -132,9 +115,10 @@ def _imports_by_place() -> tuple[dict[str, set[str]], dict[str, set[str]], set[s
         def walk(node, in_function):
             for child in ast.iter_child_nodes(node):
                 if isinstance(child, (ast.Import, ast.ImportFrom)):
-                    if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.dump(node.test):
-                        continue
                     found, external = targets(child, name, path)
+                    if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.dump(node.test):
+                        typing[name].update(found)
+                        continue
                     (inner if in_function else top)[name].update(found)
                     if not in_function and any(e in HEAVY for e in external):
                         heavy.add(name)
@@ -147,11 +131,11 @@ def _imports_by_place() -> tuple[dict[str, set[str]], dict[str, set[str]], set[s
             if m not in heavy and deps & heavy:
                 heavy.add(m)
                 grew = True
-    return top, inner, heavy
+    return top, inner, heavy, typing
 
 
 def test_imports_go_down_the_data_path():
-    top, inner, _ = _imports_by_place()
+    top, inner, _, _ = _imports_by_place()
     upward = sorted(f"{m} -> {d}" for m in top for d in top[m] | inner[m]
                     if _layer(m) is not None and _layer(d) is not None and _layer(d) > _layer(m))
     assert upward == []
@@ -164,7 +148,7 @@ def test_every_subpackage_has_a_layer():
 
 
 def test_lazy_imports_only_at_the_heavy_boundaries():
-    _, inner, heavy = _imports_by_place()
+    _, inner, heavy, _ = _imports_by_place()
     light = sorted(f"{m} -> {d}" for m, deps in inner.items() for d in deps
                    if d not in heavy and m not in STARTUP and not m.startswith("sbeh_yield.cli"))
     assert light == [], "import these at the top of the module: they load nothing heavy"
