@@ -28,8 +28,10 @@ profile input is linear in time. So:
 * what every step runs (the RK4 stages and the rates at the step's end, the event functions, the
   step's peak speed) is inlined at numba's IR level (``inline="always"``) at one site each: the
   RK4 stages are one loop around one right-hand side (numba compiles it once, LLVM unrolls it),
-  a new mode's rates and events are a step of zero length (:func:`_mode_start`), the root
-  finders' interpolant evaluates the event functions through one compiled copy (:func:`_events_of`);
+  a new mode's rates and events are a step of zero length (:func:`_mode_start`); the root
+  finders' interpolant and the end slopes of the grazing check (:func:`_first_event`) evaluate
+  the event functions through one compiled copy (:func:`_events_of`, a call: inlined there
+  too it added a quarter to the first compile for no measured speed);
   what only an event runs (:func:`_settle`, :func:`_switch`, :func:`_redo_to_event`, the root
   finders, the stop and clutch impacts, the rated chain's pieces) is a call;
 * energy terms (electrical, mechanical, tire work) integrated as extra RK4 states, impact
@@ -590,8 +592,8 @@ def _mode_start(s, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f0, g0, 
 
 @njit(cache=True)
 def _events_of(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f_known):
-    """:func:`_events_x` as a call: the root finders' evaluations on the interpolant (near events
-    only; every step's own event functions are inline)."""
+    """:func:`_events_x` as a call: the root finders' evaluations on the interpolant and the end
+    slopes of :func:`_first_event` (the step's own event functions, in :func:`_advance`, are inline)."""
     return _events_x(yu, xb, vb, w, t, c, mmr, contact, cover, engaged, sgn, veh, patch, f_known)
 
 
@@ -752,7 +754,7 @@ def _first_event(s, f0, s1, f1, g0, g1, f_tc0, f_mid, f_tc1, t, h, c, mmr, conta
     gb = ga
     for end in range(2):
         x, r, sign = (s, f0, 1.0) if end == 0 else (s1, f1, -1.0)
-        gx = _events_x(x[S_YU] + sign * h * r[S_YU], x[S_XB] + sign * h * r[S_XB], x[S_VB] + sign * h * r[S_VB],
+        gx = _events_of(x[S_YU] + sign * h * r[S_YU], x[S_XB] + sign * h * r[S_XB], x[S_VB] + sign * h * r[S_VB],
                        x[S_W] + sign * h * r[S_W], t + h if end == 0 else t, c, mmr, contact, cover, engaged, sgn,
                        veh, patch, fa if end == 0 else fb)
         if end == 0:
