@@ -132,12 +132,12 @@ def measure(axles: pd.DataFrame, design, drive: str, tire: str | None, repeat: i
     keep, ref, ref_s, skipped = reference_energies(design, sample, drive, tire)
     kern = kern[keep]
     rel = np.abs(kern - ref) / np.maximum(np.abs(ref), 1e-3)
-    ref_rate = len(ref) / ref_s
+    ref_rate = len(ref) / ref_s if len(ref) else float("nan")  # nan: the reference finished no sampled vehicle
     return {
         "axle_crossings_per_s": rate,
         "speedup_vs_reference": rate / ref_rate,
-        "max_energy_rel_error": float(rel.max()),
-        "mean_energy_rel_error": float(rel.mean()),
+        "max_energy_rel_error": float(rel.max()) if len(rel) else float("nan"),
+        "mean_energy_rel_error": float(rel.mean()) if len(rel) else float("nan"),
         "max_energy_rel_error_vs_fine_step": float(rel_fine.max()),
         "total_energy_rel_error_vs_fine_step": float(abs(coarse.sum() - fine.sum()) / fine.sum()),
         "fine_step_axles": int(len(first)),

@@ -91,9 +91,10 @@ class ModelChain:
 
     # --- step 1 --------------------------------------------------------------------------------
     def harvest(self, axles: pd.DataFrame, crossings: pd.DataFrame | None = None, *,
-                source: str = "traffic axles") -> pd.DataFrame:
+                source: str = "traffic axles", tire: str | None = None) -> pd.DataFrame:
         """Per-axle harvest: the arrivals' columns, ``class_key`` (from ``crossings`` if the axles lack
-        it), ``design``, and the kernel's results (state carried along each bump lane in time order)."""
+        it), ``design``, and the kernel's results (state carried along each bump lane in time order).
+        ``tire``: the tire model (None: the default, :func:`sbeh_yield.inputs.vehicles.default_tire`)."""
 
         has_class = "class_key" in axles.columns
         keep = list(AXLE_INPUT_COLUMNS)
@@ -106,7 +107,8 @@ class ModelChain:
             raise InputError(f"bump {unknown[0]!r} has no design in this chain", field=f"{source}.bump_id")
         table["design"] = table["bump_id"].map(lambda b: self.designs[b].name)
         by_name = {d.name: d for d in self.designs.values()}
-        out = hv.harvest(table, by_name, self.drive, unit_columns=("bump_id", "lane_index"), source=source)
+        out = hv.harvest(table, by_name, self.drive, unit_columns=("bump_id", "lane_index"), source=source,
+                         tire=tire)
         if not has_class:
             if crossings is None:
                 raise InputError("axles without class_key need the crossings table", field=source)
@@ -155,10 +157,11 @@ class ModelChain:
             self._label(tables[name])
         return tables
 
-    def warm_up(self) -> None:
+    def warm_up(self, other_tires: tuple[str, ...] = ()) -> None:
         """Run every step once on one made-up car axle on the first bump, results discarded:
-        numba loads the compiled kernels (benchmarks/README.md says how long) and the steps'
-        modules are imported. The traffic layer calls it while SUMO runs in a forked child."""
+        numba loads the compiled kernels (or compiles them on a fresh machine) and the steps'
+        modules are imported; ``other_tires`` are harvested too (their kernels loaded as well).
+        The traffic layer calls it while SUMO runs in a forked child."""
         if not self.designs:
             return
         bump = next(iter(self.designs))
@@ -166,6 +169,8 @@ class ModelChain:
                              "class_key": ["car"], "axle_index": [0], "time_s": [0.0],
                              "speed_mps": [4.0], "axle_load_kg": [700.0],
                              "axle_model": ["car-front"]})
+        for tire in other_tires:
+            self.harvest(axle, source="warm-up axle", tire=tire)
         harvested = self.harvest(axle, source="warm-up axle")
         harvested.insert(0, "seed", 0)
         self.size(self.budgets(harvested, 0.0, 3600.0, seeds=[0])["hourly"])

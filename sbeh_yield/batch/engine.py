@@ -170,11 +170,10 @@ def _dask_task(unit: Unit, work: Callable, workers_per_host: dict[str, int], kee
 
     worker = get_worker()
     key = getattr(unit, "key", None)
-    progress = None
-    if report and key is not None:
-        def progress(sim_time_s: float, crossings: int) -> None:
-            with contextlib.suppress(Exception):
-                worker.log_event(PROGRESS_TOPIC, [key, float(sim_time_s), int(crossings)])
+    def to_client(sim_time_s: float, crossings: int) -> None:
+        with contextlib.suppress(Exception):
+            worker.log_event(PROGRESS_TOPIC, [key, float(sim_time_s), int(crossings)])
+    progress = to_client if report and key is not None else None
     with _portable_errors():
         return _kept(unit, execute(work, unit, threads=numba_threads(workers_per_host.get(worker.address, cores())),
                                    progress=progress), keep)

@@ -37,7 +37,6 @@ from sbeh_yield.budgets.annual import annual_budget
 from sbeh_yield.budgets.demand_fit import demand_fit
 from sbeh_yield.chain import ModelChain, bump_designs, check_drive
 from sbeh_yield.harvest import compiling
-from sbeh_yield.harvest.axles import harvest
 from sbeh_yield.inputs.vehicles import default_tire
 from sbeh_yield.errors import InputError
 from sbeh_yield.hashing import code_digest, text_digest
@@ -395,13 +394,10 @@ def _compile_here(designs: dict, drive: str, scenario) -> None:
     """On a fresh machine: compile the harvest kernel once in this process, before a pool starts,
     so that its workers load it from numba's cache instead of each compiling it at once on the same
     cores (the default tire, and the other one where the uncertainty re-harvests with it)."""
-    chain = ModelChain(designs, drive)
-    chain.warm_up()
+    other = ()
     if scenario.uncertainty is not None and scenario.uncertainty.model_form.get("tire_model") == "alternative":
-        bump, design = next(iter(designs.items()))
-        other = "enveloping" if default_tire() == "point" else "point"
-        harvest(pd.DataFrame({"bump_id": [bump], "time_s": [0.0], "speed_mps": [4.0], "axle_load_kg": [700.0],
-                              "axle_model": ["car-front"]}), design, drive, tire=other, source="warm-up axle")
+        other = ("enveloping" if default_tire() == "point" else "point",)
+    ModelChain(designs, drive).warm_up(other_tires=other)
 
 
 def _session(runner, n_units: int):

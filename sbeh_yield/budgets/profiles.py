@@ -21,6 +21,7 @@ The expanded day is checked against what a lane can carry (:func:`check_expanded
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 
 import numpy as np
 import pandas as pd

@@ -26,10 +26,14 @@ import datetime as dt
 import math
 from dataclasses import dataclass, replace
 from pathlib import Path
+from typing import TYPE_CHECKING
 from zoneinfo import ZoneInfo, ZoneInfoNotFoundError
 
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.tomlio import check_keys
+
+if TYPE_CHECKING:  # pandas loads where a clock makes timestamps, not where one is parsed
+    import pandas as pd
 
 #: The date a whole-day scenario without a stated start is placed on: Monday 5 January 2026, the
 #: first Monday of the year the product was written in that is no public holiday in the

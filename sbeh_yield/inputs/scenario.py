@@ -29,8 +29,8 @@ Paths are relative to the scenario folder. ``begin_s``/``end_s`` may also sit at
 
 Everything is read and checked here, before any work: the tables above, the day types
 (:mod:`sbeh_yield.inputs.daytypes`), the assessment's ``[uncertainty]``, ``[traffic_factors]``
-and ``[hourly_profile]`` (parsed by :mod:`sbeh_yield.budgets.exceedance`, ``.seasons`` and
-``.profiles``), the bumps' designs and the ``sbeh.*`` params of every vType in the route and
+and ``[hourly_profile]`` (parsed by :mod:`sbeh_yield.inputs.uncertainty`, ``.traffic_factors``
+and ``.hourly_profile``), the bumps' designs and the ``sbeh.*`` params of every vType in the route and
 additional files (:func:`sbeh_yield.inputs.vehicles.check_vtypes`). A :class:`Scenario` holds
 them parsed; nothing downstream reads the TOML again.
 """
@@ -50,9 +50,9 @@ from typing import Any
 import pandas as pd
 
 from sbeh_yield import bounds
-from sbeh_yield.inputs import hourly_profile as profiles
-from sbeh_yield.inputs import traffic_factors as seasons
-from sbeh_yield.inputs import uncertainty as exceedance
+from sbeh_yield.inputs import hourly_profile as profile_table
+from sbeh_yield.inputs import traffic_factors as factor_table
+from sbeh_yield.inputs import uncertainty as uncertainty_table
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs import calendar, daytypes
 from sbeh_yield.inputs.clock import Clock, assumed_clock, parse_clock
@@ -82,7 +82,7 @@ BUMP_COLUMNS = ("bump_id", "lanes", "design", "crossing_speed_kmh")
 
 _TOP_KEYS = {"sumo", "bumps", "run", "begin_s", "end_s", "name", "description", "sources",
              "day_types",  # [day_types.*]: parsed by sbeh_yield.inputs.daytypes
-             # assessment tables, parsed by sbeh_yield.budgets.exceedance, .seasons, .profiles
+             # assessment tables, parsed by sbeh_yield.inputs.uncertainty, .traffic_factors, .hourly_profile
              "uncertainty", "traffic_factors", "hourly_profile",
              "demand",  # [demand]: parsed by sbeh_yield.inputs.stations
              "clock",  # [clock]: parsed by sbeh_yield.inputs.clock
@@ -138,9 +138,9 @@ class Scenario:
     sources: dict[str, Any] = field(default_factory=dict, repr=False)
     day_types: dict[str, daytypes.DayType] = field(default_factory=dict, repr=False)
     designs: dict[str, Design] = field(default_factory=dict, repr=False)
-    uncertainty: exceedance.Uncertainty | None = field(default=None, repr=False)
-    traffic_factors: seasons.TrafficFactors | None = field(default=None, repr=False)
-    hourly_profile: profiles.HourlyProfile | None = field(default=None, repr=False)
+    uncertainty: uncertainty_table.Uncertainty | None = field(default=None, repr=False)
+    traffic_factors: factor_table.TrafficFactors | None = field(default=None, repr=False)
+    hourly_profile: profile_table.HourlyProfile | None = field(default=None, repr=False)
     #: ``[demand]``: how the demand was made and the station counts it must match
     #: (:class:`sbeh_yield.inputs.stations.DemandSpec`); None without the table.
     demand: Any = field(default=None, repr=False)
@@ -289,15 +289,15 @@ def _texts(raw: dict, file: Path, folder_name: str) -> tuple[str, str, dict]:
 
 def _assessment_tables(raw: dict, file: Path, name: str) -> dict:
     """The scenario's ``[uncertainty]``, ``[traffic_factors]`` and ``[hourly_profile]`` over the
-    bundled defaults, parsed by the assessment's own functions."""
-    uncertainty = exceedance.load_uncertainty()
+    bundled defaults, parsed by their own modules in :mod:`sbeh_yield.inputs`."""
+    uncertainty = uncertainty_table.load_uncertainty()
     if "uncertainty" in raw:
-        uncertainty = exceedance.parse_uncertainty(raw["uncertainty"], file=file, base=uncertainty)
-    factors = seasons.load_traffic_factors()
+        uncertainty = uncertainty_table.parse_uncertainty(raw["uncertainty"], file=file, base=uncertainty)
+    factors = factor_table.load_traffic_factors()
     if "traffic_factors" in raw:
-        factors = seasons.parse_traffic_factors(raw["traffic_factors"], file=file, base=factors,
-                                                where="traffic_factors")
-    profile = profiles.parse_hourly_profile(raw.get("hourly_profile"), file=file, scenario_name=name)
+        factors = factor_table.parse_traffic_factors(raw["traffic_factors"], file=file, base=factors,
+                                                  where="traffic_factors")
+    profile = profile_table.parse_hourly_profile(raw.get("hourly_profile"), file=file, scenario_name=name)
     return {"uncertainty": uncertainty, "traffic_factors": factors, "hourly_profile": profile}
 
 

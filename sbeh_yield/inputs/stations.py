@@ -128,10 +128,10 @@ def _station_rows(path: Path):
     if dup:
         raise InputError(f"column {dup[0]!r} appears twice", file=path, field=where)
     body = []
-    for number, line in enumerate(text.splitlines(), start=1):
-        if number <= header_line or not line.strip() or line.lstrip().startswith("#"):
+    for line_no, line in enumerate(text.splitlines(), start=1):
+        if line_no <= header_line or not line.strip() or line.lstrip().startswith("#"):
             continue
-        body.append((number, [c.strip() for c in next(csv.reader([line]))]))
+        body.append((line_no, [c.strip() for c in next(csv.reader([line]))]))
     if not body:
         raise InputError("no data rows", file=path)
     return header, body

@@ -13,6 +13,7 @@ import functools
 import itertools
 import math
 import numbers
+from pathlib import Path
 from typing import TYPE_CHECKING, Iterable, Sequence
 
 from sbeh_yield.errors import InputError
@@ -320,9 +321,8 @@ def worst_limit(row) -> str:
     return best if parts[best] > 0 else "none"
 
 
-def write_variant_design(base_design: str, row, path) -> "Path":
+def write_variant_design(base_design: str, row, path) -> Path:
     """Write the base design file with a ranked variant's values as a new design TOML (atomic)."""
-    from pathlib import Path
 
     import tomli_w
 
