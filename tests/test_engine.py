@@ -93,17 +93,18 @@ def test_the_fanned_out_assessment_is_the_one_call_assessment(serial, pooled):
         pd.testing.assert_frame_equal(unstamped(getattr(a, name)), one[name], obj=name, check_exact=True)
 
 
-def test_a_bump_at_a_time_is_the_sensitivity_of_all_bumps(pooled):
-    """Each bump's sample is drawn as among all bumps (seeded by its rank), whatever the sample size."""
+def test_the_sensitivity_in_shares_is_the_sensitivity_in_one_call(pooled):
+    """The re-harvest split into shares of its variants (as a pool runs it) gives the one call's
+    table exactly, whatever the sample size."""
     from sbeh_yield.budgets import assessment as am
     from sbeh_yield.budgets.exceedance import uncertainty_sensitivity
 
     b, _ = pooled
     u = b.scenario.uncertainty
-    for per_bump in (True, False):
-        tasks = am.sensitivity_tasks(b.axles, b.daily, drive="mmr", designs=None, uncertainty=u, per_bump=per_bump,
+    for chunks in (1, 3, 40):   # 40: more shares than variants (some empty)
+        tasks = am.sensitivity_tasks(b.axles, b.daily, drive="mmr", designs=None, uncertainty=u, chunks=chunks,
                                      max_vehicles_per_bump=5)
-        assert len(tasks) == (b.axles["bump_id"].nunique() if per_bump else 1) and len(tasks[0].axles)
+        assert len(tasks) == chunks * b.daily["design"].nunique() and len(tasks[0].axles)
         joined = am.join_sensitivities(tasks, [am.bump_sensitivity(t) for t in tasks])
         for design, table in joined.items():
             whole = uncertainty_sensitivity(b.axles[b.axles["design"] == design], u, max_vehicles_per_bump=5)

@@ -432,14 +432,14 @@ def _task_workers(runner, n_units: int) -> int:
 
 def _submit_sensitivity(run_on, workers: int, axles: pd.DataFrame, daily: pd.DataFrame, scenario, sets: dict,
                         drive: str):
-    """The sensitivity's re-harvest submitted to the batch's ``workers`` (``run_on``), a bump at a
-    time where there are several, a design at a time for one: its tasks and the iterator of their
-    results. None in this process (:func:`_assess` makes it in one call there: the kernel's threads
-    share a design's series better than a bump's)."""
+    """The sensitivity's re-harvest submitted to the batch's ``workers`` (``run_on``), in two shares
+    per worker of each design's variants (even work whatever the bumps' traffic; one task for one
+    worker): its tasks and the iterator of their results. None in this process (:func:`_assess`
+    makes it in one call there)."""
     if not workers:
         return None
     tasks = am.sensitivity_tasks(axles, daily, drive=drive, designs=_designs(sets), uncertainty=scenario.uncertainty,
-                                 per_bump=workers > 1)
+                                 chunks=1 if workers == 1 else 2 * workers)
     return tasks, run_on(tasks, _bump_sensitivity)
 
 

@@ -217,7 +217,8 @@ def batch_losses(units: pd.DataFrame) -> pd.DataFrame:
 @dataclass(frozen=True, eq=False)
 class SensitivityTask:
     """The sensitivity of some bumps of one design: their axles (every seed and day type) and
-    their ranks among the design's bumps with axles (each seeds that bump's sample)."""
+    their ranks among the design's bumps with axles (each seeds that bump's sample); with a
+    ``chunk`` ``(j, k)`` the j-th of k shares of the design's re-harvest (its variants)."""
 
     design: str | None
     ranks: dict  #: bump_id -> rank
@@ -226,14 +227,15 @@ class SensitivityTask:
     drive: str
     uncertainty: ex.Uncertainty
     max_vehicles_per_bump: int | None = 100
+    chunk: tuple[int, int] | None = None
 
 
 def sensitivity_tasks(axles: pd.DataFrame, daily: pd.DataFrame, *, drive: str, designs: dict | None,
-                      uncertainty: ex.Uncertainty, per_bump: bool = True,
+                      uncertainty: ex.Uncertainty, chunks: int = 1,
                       max_vehicles_per_bump: int | None = 100) -> list[SensitivityTask]:
-    """The sensitivity's re-harvests as tasks: one per design and bump with axles (``per_bump``),
-    else one per design; none without a yield. Vehicles are sampled per bump as :func:`assess`
-    samples them."""
+    """The sensitivity's re-harvests as tasks: one per design, or ``chunks`` (> 1) per design,
+    each a share of its variants (even work for a pool whatever the bumps' traffic); none
+    without a yield. Vehicles are sampled per bump as :func:`assess` samples them."""
     if not has_yield(axles, daily):
         return []
     labelled = "design" in daily.columns and "design" in axles.columns
@@ -242,36 +244,41 @@ def sensitivity_tasks(axles: pd.DataFrame, daily: pd.DataFrame, *, drive: str, d
     for design in names:
         picked = axles[axles["design"] == design] if design is not None else axles
         ranks = {b: i for i, b in enumerate(sorted(picked["bump_id"].unique()))}
-        groups = [(rows, {b: ranks[b]}) for b, rows in picked.groupby("bump_id", sort=True)] if per_bump \
-            else [(picked, ranks)]
-        tasks += [SensitivityTask(design, r, rows, designs, drive, uncertainty, max_vehicles_per_bump)
-                  for rows, r in groups]
+        tasks += [SensitivityTask(design, ranks, picked, designs, drive, uncertainty, max_vehicles_per_bump,
+                                  None if chunks == 1 else (j, chunks)) for j in range(chunks)]
     return tasks
 
 
 def bump_sensitivity(task: SensitivityTask) -> pd.DataFrame:
     """The sensitivity rows of a task's bumps, as :func:`sbeh_yield.budgets.exceedance.sensitivity`
-    gives them for those bumps among their design's."""
+    gives them for those bumps among their design's (a ``chunk`` task: its share of the re-harvest)."""
     return ex.uncertainty_sensitivity(task.axles, task.uncertainty, designs=task.designs, drive=task.drive,
-                                      max_vehicles_per_bump=task.max_vehicles_per_bump, bump_rank=task.ranks)
-
-
-#: Rows :func:`sbeh_yield.budgets.exceedance.sensitivity` appends after every bump's re-harvest.
-_PER_TABLE_ROWS = ("heavy_vehicle_share", "demand")
+                                      max_vehicles_per_bump=task.max_vehicles_per_bump, bump_rank=task.ranks,
+                                      chunk=task.chunk)
 
 
 def join_sensitivities(tasks: list[SensitivityTask], tables: list[pd.DataFrame]) -> dict:
-    """``{design: sensitivity table}`` from the tables of ``tasks``, rows in the order of one call
-    for the whole design (every bump's re-harvest rows, then every bump's mix and demand rows)."""
-    by_design: dict = {}
-    for task, table in sorted(zip(tasks, tables), key=lambda tt: (str(tt[0].design), min(tt[0].ranks.values()))):
-        by_design.setdefault(task.design, []).append(table)
-    out = {}
-    for design, parts in by_design.items():
-        tail = [p["parameter"].isin(_PER_TABLE_ROWS) for p in parts]
-        out[design] = pd.concat([p[~t] for p, t in zip(parts, tail)] + [p[t] for p, t in zip(parts, tail)],
-                                ignore_index=True)
+    """``{design: sensitivity table}`` from the tables of ``tasks``: a design's one table, or the
+    rows made here from the shares of its re-harvest (the one call's rows, exactly)."""
+    out: dict = {}
+    shares: dict = {}
+    for task, table in zip(tasks, tables):
+        if task.chunk is None:
+            out[task.design] = table
+        else:
+            shares.setdefault(task.design, (task, []))[1].append(table)
+    for design, (task, parts) in shares.items():
+        out[design] = ex.uncertainty_sensitivity(task.axles, task.uncertainty, designs=task.designs, drive=task.drive,
+                                                 max_vehicles_per_bump=task.max_vehicles_per_bump,
+                                                 bump_rank=task.ranks, harvested=_in_variant_order(parts))
     return out
+
+
+def _in_variant_order(parts: list[pd.DataFrame]) -> pd.DataFrame:
+    """The shares of a re-harvest in the one call's row order (variant by variant: pandas sums a
+    group's rows with a compensation that depends on the order the groups interleave)."""
+    joined = pd.concat(parts, ignore_index=True)
+    return joined.sort_values("variant", kind="stable", ignore_index=True)
 
 
 def monthly(month_hour: pd.DataFrame, energy: str = "energy_delivered_wh") -> pd.DataFrame:

@@ -148,7 +148,8 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
                 rel_step: float | Mapping[str, float] = 0.05,
                 max_vehicles_per_bump: int | None = 100, seed: int = 0,
                 model_form: Mapping[str, object] | None = None,
-                bump_rank: Mapping[str, int] | None = None) -> pd.DataFrame:
+                bump_rank: Mapping[str, int] | None = None, chunk: tuple[int, int] | None = None,
+                harvested: pd.DataFrame | None = None) -> pd.DataFrame:
     """Elasticity of each bump's daily energy to design parameters, speed and axle loads.
 
     Each parameter is scaled by ``1 + h`` and ``1 - h`` and the sampled axles are re-harvested
@@ -186,6 +187,12 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
     bump_rank : mapping bump -> int, optional
         The bumps' ranks in the table ``axles`` were taken from (:func:`sample_vehicles`): one
         bump's rows give the rows the whole table gives for it.
+    chunk : (j, k), optional
+        Re-harvest only every k-th distinct variant from the j-th and return that harvest
+        (``variant, bump_id, energy_j, energy_load_j``, one row per sampled axle): a share of the
+        work for another process; ``harvested`` takes the k shares (concatenated) back.
+    harvested : DataFrame, optional
+        The re-harvest of every variant (the ``chunk`` shares), used instead of harvesting here.
 
     Returns
     -------
@@ -231,19 +238,11 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
         key = (param, step) if kind == "traffic" or param == "tire_model" else tuple(
             float(f"{x:.12e}") for name in sorted(ds) for x in design_params(ds[name]))
         representative.append(seen.setdefault(key, len(representative)))
-    frames, variant_designs = [], {}
-    for i in sorted(set(representative)):
-        param, kind, step = variants[i]
-        f = sample.copy()
-        f["variant"] = i
-        if kind == "traffic":
-            f[param] = f[param].to_numpy(dtype=float) * (1.0 + step)
-        f["design"] = f["design"] + f"@{i}"
-        variant_designs.update({f"{name}@{i}": d for name, d in designs_of_variant[i].items()})
-        frames.append(_with_tire(f, other_tire=(param == "tire_model")) if "tire_model" in forms else f)
-    table = pd.concat(frames, ignore_index=True)
-    out = harvest(table, variant_designs, drive, unit_columns=tuple(["variant"] + keys),
-                  source="sensitivity sample")
+    todo = sorted(set(representative))
+    if chunk is not None:
+        return _reharvest(sample, todo[chunk[0]::chunk[1]], variants, designs_of_variant, forms, keys, drive)
+    out = _reharvest(sample, todo, variants, designs_of_variant, forms, keys, drive) if harvested is None \
+        else harvested
     bumps = sorted(sample["bump_id"].unique())
     design_of = sample.drop_duplicates("bump_id").set_index("bump_id")["design"]
     sums = _variant_sums(out, bumps, representative, designs_of_variant, design_of)
@@ -282,6 +281,29 @@ def sensitivity(axles: pd.DataFrame, designs: Design | Mapping[str, Design] | No
             rows.append(row)
     sens = pd.DataFrame(rows)
     return pd.concat([sens, _mix_and_demand(base, sens)], ignore_index=True)
+
+
+def _reharvest(sample: pd.DataFrame, todo: list[int], variants: list, designs_of_variant: list[dict], forms: dict,
+               keys: list[str], drive: str) -> pd.DataFrame:
+    """The sample harvested for the variants ``todo`` (indexes into ``variants``), each variant's
+    streams their own: ``variant, bump_id, energy_j, energy_load_j`` per sampled axle."""
+    frames, variant_designs = [], {}
+    for i in todo:
+        param, kind, step = variants[i]
+        f = sample.copy()
+        f["variant"] = i
+        if kind == "traffic":
+            f[param] = f[param].to_numpy(dtype=float) * (1.0 + step)
+        f["design"] = f["design"] + f"@{i}"
+        variant_designs.update({f"{name}@{i}": d for name, d in designs_of_variant[i].items()})
+        frames.append(_with_tire(f, other_tire=(param == "tire_model")) if "tire_model" in forms else f)
+    if not frames:
+        return pd.DataFrame({"variant": pd.Series(dtype="int64"), "bump_id": pd.Series(dtype=object),
+                             "energy_j": pd.Series(dtype=float), "energy_load_j": pd.Series(dtype=float)})
+    table = pd.concat(frames, ignore_index=True)
+    out = harvest(table, variant_designs, drive, unit_columns=tuple(["variant"] + keys),
+                  source="sensitivity sample")
+    return out[["variant", "bump_id", "energy_j", "energy_load_j"]]
 
 
 def _variant_sums(out: pd.DataFrame, bumps: list, representative: list[int], designs_of_variant: list[dict],
@@ -637,15 +659,16 @@ def assess(axles: pd.DataFrame, daily: pd.DataFrame, uncertainty: Uncertainty, *
 def uncertainty_sensitivity(axles: pd.DataFrame, uncertainty: Uncertainty, *,
                             designs: Design | Mapping[str, Design] | None = None, drive: str = "mmr",
                             max_vehicles_per_bump: int | None = 100,
-                            bump_rank: Mapping[str, int] | None = None) -> pd.DataFrame:
+                            bump_rank: Mapping[str, int] | None = None, chunk: tuple[int, int] | None = None,
+                            harvested: pd.DataFrame | None = None) -> pd.DataFrame:
     """:func:`sensitivity` as the uncertainty budget needs it: only the design parameters that
     ``uncertainty.model_pct`` names are re-harvested, each (and speed and axle load) at +-1 sigma
     of its uncertainty, clipped to [:data:`MIN_STEP`, :data:`MAX_STEP`]; the sample seeded by
-    ``uncertainty.seed``."""
+    ``uncertainty.seed``; ``chunk`` and ``harvested`` share the re-harvest out (:func:`sensitivity`)."""
     u = uncertainty
     steps = {p: v for p, v in u.model_pct.items()}   # the model-form alternatives are re-harvested as they are
     steps.update(speed_mps=u.speed_pct, axle_load_kg=u.vehicle_mass_pct)
     steps = {p: min(max(v / 100.0, MIN_STEP), MAX_STEP) for p, v in steps.items()}
     return sensitivity(axles, designs, drive=drive, parameters=sorted(u.model_pct), rel_step=steps,
                        max_vehicles_per_bump=max_vehicles_per_bump, seed=u.seed, model_form=u.model_form,
-                       bump_rank=bump_rank)
+                       bump_rank=bump_rank, chunk=chunk, harvested=harvested)

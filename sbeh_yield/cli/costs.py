@@ -3,9 +3,9 @@
 from __future__ import annotations
 
 import json
-import math
 from pathlib import Path
 
+from sbeh_yield.cli.options import add_period, check_non_negative
 from sbeh_yield.errors import InputError
 from sbeh_yield.harvest.constants import DRIVES
 from sbeh_yield.inputs.validate import check_seed
@@ -24,8 +24,7 @@ def register(sub) -> None:
     p.add_argument("--design", default=None, help="design for every bump (default: each own)")
     p.add_argument("--drive", choices=DRIVES, default="mmr")
     p.add_argument("--seed", type=int, default=None, help="SUMO seed of both runs")
-    p.add_argument("--begin-s", type=float, default=None, help="override the period's start [s]")
-    p.add_argument("--end-s", type=float, default=None, help="override the period's end [s]")
+    add_period(p)
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     p.add_argument("--json", action="store_true", help="print the table as JSON on stdout")
     p.set_defaults(func=run)
@@ -35,11 +34,7 @@ def run(args) -> int:
     from sbeh_yield.studies.costs import bump_costs, trip_deltas
     from sbeh_yield.output.reports import check_out, write_tables
 
-    for name in ("begin_s", "end_s"):
-        v = getattr(args, name)
-        if v is not None and not (math.isfinite(v) and v >= 0):
-            raise InputError(f"must be a finite number >= 0, got {v}",
-                             field="--" + name.replace("_", "-"))
+    check_non_negative(args)
     if args.seed is not None:
         check_seed(args.seed, "--seed")
     if args.bumps is not None and not Path(args.bumps).is_file():

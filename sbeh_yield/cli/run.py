@@ -7,6 +7,7 @@ import time
 from pathlib import Path
 
 from sbeh_yield.batch.engine import ENGINES
+from sbeh_yield.cli.options import add_period
 from sbeh_yield.errors import InputError
 from sbeh_yield.harvest.constants import DRIVES
 
@@ -23,8 +24,7 @@ def register(sub) -> None:
     p.add_argument("--design", action="append", default=None,
                    help="design for every bump (default: each bump's own); repeat for several designs")
     p.add_argument("--drive", choices=DRIVES, default="mmr")
-    p.add_argument("--begin-s", type=float, default=None, help="override the simulated period start [s]")
-    p.add_argument("--end-s", type=float, default=None, help="override the simulated period end [s]")
+    add_period(p)
     p.add_argument("--start", default=None, metavar="ISO",
                    help="local date and time of simulation time 0, e.g. 2026-03-10T08:00 (overrides [clock] start; "
                         "a window is expanded to a day at these hours)")

@@ -3,10 +3,10 @@
 from __future__ import annotations
 
 import json
-import math
 import sys
 from pathlib import Path
 
+from sbeh_yield.cli.options import add_period, check_non_negative
 from sbeh_yield.errors import InputError
 from sbeh_yield.harvest.constants import DRIVES
 from sbeh_yield.inputs.validate import check_seed
@@ -42,20 +42,15 @@ def register(sub) -> None:
     p.add_argument("--drive", choices=DRIVES, default="mmr")
     p.add_argument("--seed", type=int, default=None, help="SUMO and draw seed (default: the "
                                                           "scenario's first)")
-    p.add_argument("--begin-s", type=float, default=None, help="override the period's start [s]")
-    p.add_argument("--end-s", type=float, default=None, help="override the period's end [s]")
+    add_period(p)
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     p.add_argument("--json", action="store_true", help="print the ranking as JSON on stdout")
     p.set_defaults(func=run)
 
 
 def _check(args) -> None:
-    for name in ("max_speed_kmh", "min_spacing_m", "junction_margin_m", "spacing_m",
-                 "crossing_speed_kmh", "begin_s", "end_s"):
-        v = getattr(args, name)
-        if v is not None and not (math.isfinite(v) and v >= 0):
-            raise InputError(f"must be a finite number >= 0, got {v}",
-                             field="--" + name.replace("_", "-"))
+    check_non_negative(args, ("max_speed_kmh", "min_spacing_m", "junction_margin_m", "spacing_m",
+                              "crossing_speed_kmh", "begin_s", "end_s"))
     for name in ("spacing_m", "crossing_speed_kmh", "max_speed_kmh"):
         if getattr(args, name) <= 0:
             raise InputError(f"must be > 0, got {getattr(args, name)}",

@@ -6,7 +6,7 @@ import json
 import sys
 from pathlib import Path
 
-from sbeh_yield.errors import InputError
+from sbeh_yield.cli.options import add_period, check_non_negative
 from sbeh_yield.inputs.validate import check_seed
 
 
@@ -18,8 +18,7 @@ def register(sub) -> None:
     p.add_argument("--out", required=True, metavar="DIR", help="output folder")
     p.add_argument("--seed", type=int, default=None,
                    help="SUMO and mass-draw seed (default: the scenario's first seed)")
-    p.add_argument("--begin-s", type=float, default=None, help="override the period's start [s]")
-    p.add_argument("--end-s", type=float, default=None, help="override the period's end [s]")
+    add_period(p)
     p.add_argument("--json", action="store_true", help="print a JSON summary on stdout")
     p.set_defaults(func=run)
 
@@ -33,9 +32,7 @@ def run(args) -> int:
     sc = load_scenario(args.scenario)
     seed = check_seed(sc.seeds[0] if args.seed is None else args.seed, field="--seed")
     check_out(args.out, ["crossings.parquet", "axles.parquet", "sumo.log"], source=args.scenario)
-    for name, v in (("--begin-s", args.begin_s), ("--end-s", args.end_s)):
-        if v is not None and not (v >= 0 and v < float("inf")):
-            raise InputError(f"must be a finite number >= 0, got {v}", field=name)
+    check_non_negative(args)
     span = (args.end_s or sc.end_s) - (args.begin_s or sc.begin_s)
 
     def progress(t: float, n: int) -> None:

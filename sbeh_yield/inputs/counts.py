@@ -66,7 +66,7 @@ from sbeh_yield import bounds
 from sbeh_yield.bounds import MIN_SPEED_MPS
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.validate import check_seed
-from sbeh_yield.inputs.csvtable import read_text
+from sbeh_yield.inputs.csvtable import first_duplicate, read_text
 from sbeh_yield.inputs.vehicles import axles_table, load_vehicle_classes
 
 #: Standstill gap between consecutive vehicles at the bump (SUMO's default ``minGap``) [m].
@@ -250,11 +250,9 @@ def read_counts(path: str | Path, classes: Mapping | None = None) -> pd.DataFram
 
 def _check_complete(df: pd.DataFrame, path: Path) -> None:
     """No duplicate (bump, day, hour, class); every hour 0-23 of every day of every bump present."""
-    keys = ["bump_id", "day", "hour", "class_key"]
-    dup = df[df.duplicated(keys, keep=False)]
-    if len(dup):
-        first = dup.iloc[0]
-        same = dup[(dup[keys] == first[keys]).all(axis=1)]["line"].tolist()
+    dup = first_duplicate(df, ["bump_id", "day", "hour", "class_key"])
+    if dup is not None:
+        first, same = dup
         raise InputError(f"class {first['class_key']!r} of hour {first['hour']} (bump {first['bump_id']}, "
                          f"day {first['day']}) appears again on line {same[1]}", file=path,
                          field=f"line {same[0]}")

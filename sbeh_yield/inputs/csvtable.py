@@ -120,4 +120,15 @@ def _cell(value):
     return str(value)
 
 
-__all__ = ["read_csv_table", "write_csv_table", "is_comment", "LINE"]
+
+def first_duplicate(df, keys: list[str]) -> tuple[dict, list[int]] | None:
+    """The first row whose ``keys`` appear again, and the file lines (column ``line``) of every
+    row with those keys; None when each combination appears once."""
+    dup = df[df.duplicated(keys, keep=False)]
+    if not len(dup):
+        return None
+    first = dup.iloc[0]
+    return first.to_dict(), dup[(dup[keys] == first[keys]).all(axis=1)]["line"].tolist()
+
+
+__all__ = ["read_csv_table", "write_csv_table", "is_comment", "first_duplicate", "LINE"]

@@ -43,7 +43,7 @@ import pandas as pd
 
 from sbeh_yield.errors import InputError
 from sbeh_yield.inputs.counts import COLUMNS as COUNT_FILE_COLUMNS, _count, _hour
-from sbeh_yield.inputs.csvtable import read_csv_table, read_text
+from sbeh_yield.inputs.csvtable import first_duplicate, read_csv_table, read_text
 from sbeh_yield.inputs.sumotools import open_maybe_gz
 from sbeh_yield.inputs.tomlio import check_keys, number
 from sbeh_yield.inputs.vehicles import load_vehicle_classes
@@ -138,11 +138,9 @@ def _station_rows(path: Path):
 
 
 def _check_once(df: pd.DataFrame, path: Path) -> None:
-    keys = ["station", "direction", "hour", "class_key"]
-    dup = df[df.duplicated(keys, keep=False)]
-    if len(dup):
-        first = dup.iloc[0]
-        lines = dup[(dup[keys] == first[keys]).all(axis=1)]["line"].tolist()
+    dup = first_duplicate(df, ["station", "direction", "hour", "class_key"])
+    if dup is not None:
+        first, lines = dup
         raise InputError(f"station {first['station']!r}, hour {first['hour']}, class {first['class_key']!r} appears "
                          f"again on line {lines[1]}", file=path, field=f"line {lines[0]}, hour")
 

@@ -142,8 +142,23 @@ def load_axle_model(name_or_path: str) -> AxleModel:
 
     Every ``[axle]`` value must be a finite number > 0 and carry a non-empty ``[sources]``
     string; unknown keys are refused. Errors are one-line :class:`InputError` naming file and field.
+    A file is read once while it is unchanged (its modification time and size key the cache): the
+    sensitivity asks for each model of a sample once per perturbation.
     """
     path = _model_path(name_or_path)
+    try:
+        stat = path.stat()
+    except OSError:
+        return _read_axle_model(path)  # its own error names the file
+    return _read_axle_model_once(str(path), stat.st_mtime_ns, stat.st_size)
+
+
+@lru_cache(maxsize=256)
+def _read_axle_model_once(path: str, mtime_ns: int, size: int) -> AxleModel:
+    return _read_axle_model(Path(path))
+
+
+def _read_axle_model(path: Path) -> AxleModel:
     doc = load_toml(path)
     check_keys(doc, ("description", "axle", "sources"), file=path)
     if not isinstance(doc.get("description"), str) or not doc["description"].strip():
@@ -185,11 +200,6 @@ def default_tire() -> str:
     return model
 
 
-@lru_cache(maxsize=256)
-def _cached_model(name_or_path: str) -> AxleModel:
-    return load_axle_model(name_or_path)
-
-
 # ----------------------------------------------------------------------------- classes
 
 def _number_list(table: dict, key: str, *, file, where: str, length: int | None = None,
@@ -222,7 +232,7 @@ def _check_axle_loads(mass_lo: float, mass_hi: float, shares_lo, shares_hi, mode
     """Each axle must carry more than its own unsprung mass at both ends of the mass range."""
     for mass, shares in ((mass_lo, shares_lo), (mass_hi, shares_hi)):
         for i, (share, name) in enumerate(zip(shares, models)):
-            unsprung = _cached_model(name).unsprung_mass_kg
+            unsprung = load_axle_model(name).unsprung_mass_kg
             if share * mass <= unsprung:
                 raise InputError(f"axle {i} carries {share * mass:.0f} kg at a vehicle mass of {mass:.0f} kg, "
                                  f"not more than the {unsprung:g} kg unsprung mass of axle model {name!r}",
@@ -514,7 +524,7 @@ def _spec(classes: Mapping[str, VehicleClass], class_key: str, vtype_mass_kg: fl
             raise _param_error("sbeh.axle_models", "empty value", vtype_id, source)
         for name in names:
             try:
-                _cached_model(name)
+                load_axle_model(name)
             except InputError as err:
                 raise _param_error("sbeh.axle_models", f"axle model {name!r}: {err}", vtype_id, source) from None
         given["sbeh.axle_models"] = names
@@ -539,7 +549,7 @@ def _spec(classes: Mapping[str, VehicleClass], class_key: str, vtype_mass_kg: fl
     else:
         empty, laden = np.array(vc.load_shares_empty), np.array(vc.load_shares_laden)
     models = tuple(given.get("sbeh.axle_models", vc.axle_models))
-    unsprung = np.array([_cached_model(m).unsprung_mass_kg for m in models])
+    unsprung = np.array([load_axle_model(m).unsprung_mass_kg for m in models])
     spec = _Spec(fixed_mass_kg=fixed, mass_lo_kg=lo, mass_hi_kg=hi, shape=vc.mass_shape, share_lo_kg=share_lo,
                  share_hi_kg=share_hi, shares_empty=empty, shares_laden=laden, offsets_m=offsets, models=models,
                  unsprung_kg=unsprung, mass_origin=origin)
