@@ -105,7 +105,7 @@ def test_the_sensitivity_in_shares_is_the_sensitivity_in_one_call(pooled):
         tasks = am.sensitivity_tasks(b.axles, b.daily, drive="mmr", designs=None, uncertainty=u, chunks=chunks,
                                      max_vehicles_per_bump=5)
         assert len(tasks) == chunks * b.daily["design"].nunique() and len(tasks[0].axles)
-        joined = am.join_sensitivities(tasks, [am.bump_sensitivity(t) for t in tasks])
+        joined = am.join_sensitivities(tasks, [am.bump_sensitivity(t) for t in tasks], b.axles)
         for design, table in joined.items():
             whole = uncertainty_sensitivity(b.axles[b.axles["design"] == design], u, max_vehicles_per_bump=5)
             assert (whole["sample_vehicles"] == 5).any()  # the draws matter

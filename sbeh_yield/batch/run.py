@@ -192,9 +192,11 @@ def _keep_traffic(folder: Path, crossings: pd.DataFrame, axles: pd.DataFrame, st
         pass
 
 
-def combine(store: UnitStore, units: Sequence, day_types: dict, read: dict | None = None) -> dict[str, pd.DataFrame]:
+def combine(store: UnitStore, units: Sequence, day_types: dict, read: dict | None = None,
+            partitions: dict | None = None) -> dict[str, pd.DataFrame]:
     """The batch's tables from its store partitions (in batch order), with summaries and the year;
-    ``read``: parts already combined (:func:`combine_part`).
+    ``read``: parts already combined (:func:`combine_part`); ``partitions``: partitions already
+    read, by (unit key, part).
 
     Always read back from the partitions, so a batch gives the same tables whichever engine ran
     it and whether its units were run now or found in the store.
@@ -202,7 +204,7 @@ def combine(store: UnitStore, units: Sequence, day_types: dict, read: dict | Non
     out = dict(read or {})
     for part in PARTS:
         if part not in out:
-            out[part] = combine_part(store, units, part)
+            out[part] = combine_part(store, units, part, partitions)
     rows = []
     for (design, day_type), g in out["daily"].groupby(["design", "day_type"], sort=False):
         s = budget.seed_summary(g)
@@ -214,9 +216,11 @@ def combine(store: UnitStore, units: Sequence, day_types: dict, read: dict | Non
     return out
 
 
-def combine_part(store: UnitStore, units: Sequence, part: str) -> pd.DataFrame:
-    """One table of the batch from its units' partitions, in batch order."""
-    frames = [store.read(u.key, part) for u in units]
+def combine_part(store: UnitStore, units: Sequence, part: str, partitions: dict | None = None) -> pd.DataFrame:
+    """One table of the batch from its units' partitions, in batch order (``partitions``: those
+    already read, by (unit key, part))."""
+    partitions = partitions or {}
+    frames = [partitions[(u.key, part)] if (u.key, part) in partitions else store.read(u.key, part) for u in units]
     frames = [f for f in frames if len(f)] or frames[:1]
     return pd.concat(frames, ignore_index=True)
 
@@ -278,6 +282,7 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
         log.info("%d unit(s): %d to run on the %s engine, %d found in %s", len(units), len(todo),
                  getattr(runner, "name", type(runner).__name__), len(reused), st.root)
         done = 0
+        partitions: dict = {}  # (unit key, part) -> the partition read back
         if on_unit is not None:
             for u in units:
                 if u.key not in todo_keys:
@@ -300,6 +305,9 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
                                                     keep if getattr(runner, "shares_files", False) else None):
                     if frames is not None:
                         keep(unit, frames, stats)
+                    # read back now, while the other units run: the batch's tables come from the
+                    # partitions whatever ran them, and the tail after the last unit is shorter
+                    partitions.update({(unit.key, p): st.read(unit.key, p) for p in PARTS})
                     done += 1
                     if bar is not None:
                         bar.unit_done(unit, stats)
@@ -308,10 +316,10 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
                     if on_unit is not None:
                         on_unit(done, len(units), unit, stats)
             with step("tables combined from the store"):
-                read = {p: combine_part(st, units, p) for p in ("axles", "daily")}
+                read = {p: combine_part(st, units, p, partitions) for p in ("axles", "daily")}
                 sensitivity = _submit_sensitivity(run_on, _task_workers(runner, len(todo)), read["axles"],
                                                   read["daily"], scenario, sets, drive)
-                tables = combine(st, units, all_types, read)  # while the workers re-harvest
+                tables = combine(st, units, all_types, read, partitions)  # while the workers re-harvest
                 stats_of = {u.key: st.manifest(u.key).get("stats", {}) for u in units}
             with step("assessment (window, exceedance, uncertainty, seasons, lifetime, losses)"):
                 assessed, notes = _assess(sensitivity, tables, scenario, sets, chosen, begin, end, drive)
@@ -451,7 +459,7 @@ def _assess(sensitivity, tables: dict, scenario, sets: dict, chosen: list, begin
     if sensitivity is not None:
         tasks, results = sensitivity
         done = dict(results)
-        sensitivity = am.join_sensitivities(tasks, [done[t][0]["sensitivity"] for t in tasks])
+        sensitivity = am.join_sensitivities(tasks, [done[t][0]["sensitivity"] for t in tasks], tables["axles"])
     designs = _designs(sets)
     day_types = {d.name: d for d in chosen} if set(tables["daily"]["day_type"]) else None
     clock = scenario.run_clock()

@@ -218,7 +218,8 @@ def batch_losses(units: pd.DataFrame) -> pd.DataFrame:
 class SensitivityTask:
     """The sensitivity of some bumps of one design: their axles (every seed and day type) and
     their ranks among the design's bumps with axles (each seeds that bump's sample); with a
-    ``chunk`` ``(j, k)`` the j-th of k shares of the design's re-harvest (its variants)."""
+    ``chunk`` ``(j, k)`` the j-th of k shares of the design's re-harvest (its variants), and
+    ``axles`` only the sampled vehicles' (the sample drawn again from them is the same)."""
 
     design: str | None
     ranks: dict  #: bump_id -> rank
@@ -244,6 +245,8 @@ def sensitivity_tasks(axles: pd.DataFrame, daily: pd.DataFrame, *, drive: str, d
     for design in names:
         picked = axles[axles["design"] == design] if design is not None else axles
         ranks = {b: i for i, b in enumerate(sorted(picked["bump_id"].unique()))}
+        if chunks > 1:   # each share gets the sample, not every axle
+            picked = ex.sample_vehicles(picked, max_vehicles_per_bump, uncertainty.seed, ranks)
         tasks += [SensitivityTask(design, ranks, picked, designs, drive, uncertainty, max_vehicles_per_bump,
                                   None if chunks == 1 else (j, chunks)) for j in range(chunks)]
     return tasks
@@ -257,9 +260,10 @@ def bump_sensitivity(task: SensitivityTask) -> pd.DataFrame:
                                       chunk=task.chunk)
 
 
-def join_sensitivities(tasks: list[SensitivityTask], tables: list[pd.DataFrame]) -> dict:
+def join_sensitivities(tasks: list[SensitivityTask], tables: list[pd.DataFrame], axles: pd.DataFrame) -> dict:
     """``{design: sensitivity table}`` from the tables of ``tasks``: a design's one table, or the
-    rows made here from the shares of its re-harvest (the one call's rows, exactly)."""
+    rows made here from the shares of its re-harvest and the design's ``axles`` (the batch's, as
+    given to :func:`sensitivity_tasks`): the one call's rows, exactly."""
     out: dict = {}
     shares: dict = {}
     for task, table in zip(tasks, tables):
@@ -268,7 +272,8 @@ def join_sensitivities(tasks: list[SensitivityTask], tables: list[pd.DataFrame])
         else:
             shares.setdefault(task.design, (task, []))[1].append(table)
     for design, (task, parts) in shares.items():
-        out[design] = ex.uncertainty_sensitivity(task.axles, task.uncertainty, designs=task.designs, drive=task.drive,
+        mine = axles[axles["design"] == design] if design is not None else axles
+        out[design] = ex.uncertainty_sensitivity(mine, task.uncertainty, designs=task.designs, drive=task.drive,
                                                  max_vehicles_per_bump=task.max_vehicles_per_bump,
                                                  bump_rank=task.ranks, harvested=_in_variant_order(parts))
     return out
