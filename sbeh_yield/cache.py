@@ -45,8 +45,9 @@ LAYOUT = "verified-2"
 ENV = "SBEH_YIELD_CACHE"
 #: Kinds of entries (subfolders of the root): bump-split networks, remapped route and additional
 #: files, the cleaned SUMO configurations (:func:`sbeh_yield.inputs.sumocfg.run_config`), the
-#: installed SUMO's option template (:func:`sbeh_yield.inputs.sumocfg.sumo_template`).
-KINDS = ("net", "routes", "sumocfg", "template")
+#: installed SUMO's option template (:func:`sbeh_yield.inputs.sumocfg.sumo_template`), routes
+#: sampled to a scenario's ``[demand]`` counts (:mod:`sbeh_yield.traffic.counted_routes`).
+KINDS = ("net", "routes", "sumocfg", "template", "demand")
 #: The manifest: one file ``<kind>/<key>.<entry digest>`` per entry this product built.
 RECORDS = ".sbeh-yield-entries"
 #: https://bford.info/cachedir/ : backup tools skip a folder holding this file.

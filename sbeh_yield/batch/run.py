@@ -54,6 +54,7 @@ from sbeh_yield.output.progress import BatchProgress, log, step
 from sbeh_yield.output.software import versions
 from sbeh_yield.results import RunResult
 from sbeh_yield.traffic.driver import fork_is_safe
+from sbeh_yield.traffic import counted_routes
 from sbeh_yield.traffic.layer import run_traffic
 
 #: The traffic tables a unit keeps in the store before its harvest.
@@ -267,6 +268,9 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
         sets = {c: bump_designs(scenario.bumps, c, scenario.designs) for c in choices}
         begin, end = check_period(scenario.begin_s if begin_s is None else begin_s,
                                   scenario.end_s if end_s is None else end_s)
+    if scenario.demand is not None and scenario.demand.needs_routes:  # after every check, before the units
+        with step("routes sampled to the [demand] counts (or found in the cache)"):
+            scenario = counted_routes.sampled_scenario(scenario)
     with step("units planned"):
         units = plan_units(scenario, chosen, seed_list, choices, drive, begin, end)
     lifeline.sweep()  # temporary folders of killed runs
@@ -331,7 +335,7 @@ def run_scenario(scenario_dir: str | Path | Scenario, *, seeds: int | None = Non
         "unit_keys": [u.key for u in units], "assessment_notes": notes,
         "clock": None if clock is None else clock.to_dict(), "clock_notes": clock_notes,
         "traffic": accounting.summarize(units, stats_of), "software": versions(),
-        **_demand_provenance(scenario),
+        **_demand_provenance(scenario), **counted_routes.provenance(scenario),
     }
     return RunResult(scenario=scenario, seeds=seed_list, drive=drive, designs=first, provenance=provenance,
                      day_types=all_types, day_types_run=tuple(d.name for d in chosen), units=units,

@@ -26,6 +26,10 @@ def register(sub) -> None:
                    help="with --counts: simulate only the hours H1 to H2 of the counts (e.g. 7-9)")
     p.add_argument("--station-radius-m", type=float, default=None,
                    help="with --counts: a geo:/node station matches a road within this distance [m] (default 30)")
+    p.add_argument("--timezone", default=None, metavar="ZONE",
+                   help="IANA time zone of the built scenario's [clock] (e.g. Europe/Berlin; default: the UTC offset "
+                        "of the counts' timestamps where they carry one, else UTC); counts with timestamps give its "
+                        "date, else the reference date")
     p.add_argument("--hours", type=float, default=d.hours,
                    help=f"simulated hours without --counts [h] (default {d.hours:g})")
     p.add_argument("--begin-hour", type=int, default=d.begin_hour,
@@ -60,7 +64,7 @@ def run(args) -> int:
         raise InputError(f"must be > 0, got {args.station_radius_m!r}", field="--station-radius-m")
     res = osm.build_scenario(args.extract, args.out, demand, tolerance_m=args.tolerance_m,
                              design=args.design, counts=args.counts, window=_window(args.window),
-                             station_radius_m=args.station_radius_m)
+                             station_radius_m=args.station_radius_m, timezone=args.timezone)
     for osm_id, reason in res.skipped:
         print(f"skipped {osm_id}: {reason}", file=sys.stderr)
     for note in res.demand_notes:

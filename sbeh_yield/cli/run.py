@@ -152,6 +152,8 @@ def run(args) -> int:
         return 0
     print_bump_table(bump_table(result))
     print_year_table(result)
+    if result.provenance.get("demand_routes"):
+        print(f"demand: {result.provenance['demand_routes']['note']}")
     if fit is not None:
         print(fit)
     print(f"reports in {Path(args.out)}: {', '.join(p.name for p in paths)}")

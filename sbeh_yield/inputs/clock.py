@@ -13,7 +13,10 @@ or ``sbeh-yield run --start ... --timezone ...`` overrides it. ``start`` is the 
 of SUMO's time 0 (not of ``begin_s``): a one-hour peak simulated as 0-3600 s with ``start =
 "...T08:00"`` is 08:00-09:00; a whole-day scenario simulated as 0-86400 s starts at midnight.
 
-Without a stated start, a scenario whose own period is whole days from 0 s is taken to start
+Without a stated start, station counts with timestamps (a scenario's ``[demand] counts``,
+:func:`sbeh_yield.inputs.stations.counts_clock`) give it: midnight of their date, in the stated
+zone or at the timestamps' UTC offset (:func:`dated_clock`; its ``origin`` says which).
+Else a scenario whose own period is whole days from 0 s is taken to start
 at midnight of :data:`REFERENCE_DATE` in UTC (``Clock.assumed``; the report says so): a day of
 traffic that starts at 0 s is a day from midnight. A scenario of a shorter window has no clock:
 its window is reported as simulated and not expanded to a day
@@ -139,7 +142,53 @@ def override(clock: Clock | None, start=None, timezone=None, country=None, *, sc
         country, sub = clock.country, clock.subdivision
     else:
         sub = None
+    if start is None and clock is not None and not clock.assumed:  # a re-zoned clock keeps saying where it is from
+        return make_clock(clock.start.tz_localize(None).isoformat(), tz, country, sub, where="--",
+                          origin=f"{clock.origin}; its local time placed in {tz} by --timezone/--country")
     return make_clock(start, tz, country, sub, origin="given on the command line (--start/--timezone)", where="--")
+
+
+def offset_zone(offset: str) -> str | None:
+    """The IANA fixed-offset zone of a UTC offset ``+HH:MM`` (``+02:00`` -> ``Etc/GMT-2``: POSIX
+    signs, inverted), None for an offset of no whole hour (no such zone)."""
+    sign, hh, mm = offset[0], int(offset[1:3]), int(offset[4:6])
+    if mm or hh > 14:
+        return None
+    if hh == 0:
+        return "UTC"
+    return f"Etc/GMT{'-' if sign == '+' else '+'}{hh}"
+
+
+def dated_clock(date: str, timezone: str | None, utc_offset: str | None, *, what: str, file=None,
+                field: str = "timezone") -> Clock:
+    """Midnight of ``date`` (ISO) as a clock: in ``timezone`` when given (a ``utc_offset`` must
+    then be the zone's that day), else at ``utc_offset`` (its fixed-offset zone), else UTC.
+    ``what`` names where the date comes from (the clock's ``origin`` says it, and which zone)."""
+    start = f"{date}T00:00"
+    if timezone is not None:
+        clock = make_clock(start, timezone, origin=f"{what}: midnight of {date} in {timezone}", file=file,
+                           where="")
+        if utc_offset is not None and offset_text(clock.start.utcoffset()) != utc_offset:
+            raise InputError(f"{what} carry the UTC offset {utc_offset}, {timezone} has "
+                             f"{offset_text(clock.start.utcoffset())} on {date}: give the zone of the counts", file=file,
+                             field=field)
+        return clock
+    if utc_offset is not None:
+        zone = offset_zone(utc_offset)
+        if zone is None:
+            raise InputError(f"{what} carry the UTC offset {utc_offset}, which no IANA fixed-offset zone has: state "
+                             "the zone ([clock] timezone, --timezone)", file=file, field=field)
+        return make_clock(start, zone, origin=f"{what}: midnight of {date} at their UTC offset {utc_offset} "
+                                              f"({zone}: no daylight saving)", where="")
+    return make_clock(start, REFERENCE_TIMEZONE, where="",
+                      origin=f"{what}: midnight of {date}; they carry no UTC offset and no zone is stated, so UTC "
+                             "(state [clock] timezone or give --timezone)")
+
+
+def offset_text(off) -> str:
+    """A UTC offset (timedelta) as ``+HH:MM``."""
+    minutes = int(off.total_seconds() // 60)
+    return f"{'-' if minutes < 0 else '+'}{abs(minutes) // 60:02d}:{abs(minutes) % 60:02d}"
 
 
 def assumed_clock(begin_s: float, end_s: float) -> Clock | None:
@@ -272,5 +321,5 @@ def whole_hours(clock: Clock) -> bool:
     return math.isclose(clock.offset_s % 3600.0, 0.0, abs_tol=1e-6)
 
 
-__all__ = ["Clock", "parse_clock", "make_clock", "override", "assumed_clock", "zone_country", "whole_hours",
+__all__ = ["Clock", "parse_clock", "make_clock", "override", "assumed_clock", "dated_clock", "offset_zone", "offset_text", "zone_country", "whole_hours",
            "REFERENCE_DATE", "HOW_TO_STATE"]

@@ -454,7 +454,8 @@ def place_devices(devices: list[Device], net, speeds: dict[str, float], extract:
 
 # --- the scenario folder -----------------------------------------------------------------------
 
-def _scenario_toml(demand: Demand, extract: Path, built=None) -> str:
+def _scenario_toml(demand: Demand, extract: Path, built=None, clock=None) -> str:
+    clock = clock if clock is not None else build_clock(built, None)
     if built is None:
         what = (f"randomTrips.py + duarouter, {demand.vehicles_per_hour:g}\n# vehicles/h ({demand.truck_share:g} "
                 f"trucks, {demand.bus_share:g} buses), seed {demand.seed}.")
@@ -481,10 +482,39 @@ seeds = [{demand.seed}]
 
 [clock]
 # The build's simulation clock: second 0 is midnight, the window starts at {demand.begin_hour:02d}:00.
-# The date is the product's reference date and the zone UTC: state the site's (e.g. "Europe/Berlin").
-start = "{REFERENCE_DATE.isoformat()}T00:00"
-timezone = "UTC"
+{_clock_comment(clock)}
+start = "{clock.start.tz_localize(None).date().isoformat()}T00:00"
+timezone = "{clock.timezone}"
 """ + extra
+
+
+def _clock_comment(clock) -> str:
+    """Where the built scenario's clock comes from, as TOML comment lines."""
+    if clock.origin.startswith("the timestamps"):
+        text = f"From {clock.origin}."
+    elif clock.timezone == "UTC" and "--timezone" not in clock.origin:
+        text = ("The date is the product's reference date and the zone UTC: state the site's (e.g. \"Europe/Berlin\", "
+                "or osm --timezone).")
+    else:
+        text = f"The date is the product's reference date, the zone {clock.timezone} (osm --timezone)."
+    words, lines, line = text.split(), [], "#"
+    for w in words:
+        if len(line) + 1 + len(w) > 100:
+            lines.append(line)
+            line = "#"
+        line += " " + w
+    return "\n".join([*lines, line])
+
+
+def build_clock(built, timezone: str | None):
+    """The built scenario's clock: the counts' (their timestamps' date) or midnight of the
+    reference date, in ``timezone`` (default UTC)."""
+    from sbeh_yield.inputs.clock import make_clock
+
+    if built is not None and built.clock is not None:
+        return built.clock
+    return make_clock(f"{REFERENCE_DATE.isoformat()}T00:00", timezone, where="--",
+                      origin="the reference date" + (" in the zone of --timezone" if timezone else ""))
 
 
 def _write_config(folder: Path, demand: Demand) -> Path:
@@ -519,10 +549,13 @@ def _usual_permissions(folder: Path) -> None:
 def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand(), *,
                    tolerance_m: float = TOLERANCE_M, design: str = DEFAULT_DESIGN,
                    calming_file: str | Path | None = None, counts: str | Path | None = None,
-                   window: tuple[int, int] | None = None, station_radius_m: float | None = None) -> OsmBuild:
+                   window: tuple[int, int] | None = None, station_radius_m: float | None = None,
+                   timezone: str | None = None) -> OsmBuild:
     """Build a scenario folder ``out`` from an OpenStreetMap extract (``.osm``, ``.osm.gz``).
 
-    See the module docstring for what is built. ``out`` must not exist or be empty; the folder
+    See the module docstring for what is built; ``timezone`` (IANA) is the ``[clock]``'s zone
+    (default: the counts' UTC offset where their timestamps carry one, else UTC); counts with
+    timestamps give its date. ``out`` must not exist or be empty; the folder
     is built beside it and moved into place only when complete and loadable
     (:func:`sbeh_yield.inputs.scenario.load_scenario`).
     """
@@ -535,6 +568,7 @@ def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand
 
     extract, out = Path(extract).resolve(), check_target(out, field="--out").resolve()
     demand.check()
+    build_clock(None, timezone)  # a bad --timezone before any work
     if not extract.is_file():
         raise InputError("file not found", file=extract)
     if out.exists() and (not out.is_dir() or any(out.iterdir())):
@@ -564,7 +598,8 @@ def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand
             raise InputError(f"no traffic-calming device to put a bump on ({named})",
                              file=extract, field="traffic_calming")
         t0 = time.perf_counter()
-        built = _sampled_demand(net_file, net, bumps, demand, tmp, extract, counts, window, station_radius_m)
+        built = _sampled_demand(net_file, net, bumps, demand, tmp, extract, counts, window, station_radius_m,
+                                timezone)
         if built is None:
             trips, routed = build_demand(net_file, demand, tmp, extract)
         else:
@@ -572,14 +607,15 @@ def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand
         wall["demand_s"] = time.perf_counter() - t0
         write_csv_table(bumps, tmp / "bumps.csv")
         _write_config(tmp, demand)
-        (tmp / "scenario.toml").write_text(_scenario_toml(demand, extract, built), encoding="utf-8")
+        clock = build_clock(built, timezone)
+        (tmp / "scenario.toml").write_text(_scenario_toml(demand, extract, built, clock), encoding="utf-8")
         (tmp / "osm_build.json").write_text(json.dumps({
             "extract": str(extract), "demand": asdict(demand), "tolerance_m": tolerance_m,
             "typemaps": list(TYPEMAPS), "netconvert_options": list(NETCONVERT_OPTIONS),
             "crossing_speeds_kmh": speeds, "trips": trips, "routed_vehicles": routed,
             "demand_mode": "random" if built is None else built.mode,
             "demand_notes": [] if built is None else built.notes,
-            "demand_files": {} if built is None else built.files,
+            "demand_files": {} if built is None else built.files, "clock": clock.to_dict(),
             "bumps": bumps.to_dict("records"),
             "skipped": [{"osm_id": i, "reason": r} for i, r in skipped],
             "licence": "OpenStreetMap data (c) OpenStreetMap contributors, ODbL 1.0"},
@@ -602,7 +638,7 @@ def build_scenario(extract: str | Path, out: str | Path, demand: Demand = Demand
 
 
 def _sampled_demand(net_file: Path, net, bumps, demand: Demand, folder: Path, extract: Path, counts, window,
-                    station_radius_m):
+                    station_radius_m, timezone=None):
     """Routes from counts (``counts`` given) or by road class (no ``vehicles_per_hour``); None: random trips."""
     from sbeh_yield.inputs.hourly_profile import parse_hourly_profile
     from sbeh_yield.inputs import osm_demand
@@ -619,7 +655,8 @@ def _sampled_demand(net_file: Path, net, bumps, demand: Demand, folder: Path, ex
         if not counts.is_file():
             raise InputError("file not found", file=counts, field="--counts")
         return osm_demand.build_counts_demand(net_file, net, bumps, counts, demand, folder, extract, classes,
-                                              window=window, radius_m=station_radius_m or STATION_RADIUS_M)
+                                              window=window, radius_m=station_radius_m or STATION_RADIUS_M,
+                                              timezone=timezone)
     if demand.vehicles_per_hour is not None:
         return None
     profile = parse_hourly_profile(None, file=extract, scenario_name=extract.name)

@@ -87,14 +87,15 @@ def _via_router(trips: Path, edges: list[str], net: Path, vtypes: Path, out: Pat
     for i, trip in enumerate(root.iter("trip")):
         trip.set("via", edges[i % len(edges)])
     ET.ElementTree(root).write(trips, encoding="UTF-8", xml_declaration=True)
-    return [installed.sumo_binary("duarouter"), "-n", net.name, "--route-files", trips.name, "--additional-files",
-            vtypes.name, "--vtype-output", os.devnull, "-o", out.name, "--ignore-errors", "true", "--seed", str(seed),
+    return [installed.sumo_binary("duarouter"), "-n", str(Path(net).resolve()), "--route-files", trips.name,
+            "--additional-files", vtypes.name, "--vtype-output", os.devnull, "-o", out.name, "--ignore-errors", "true", "--seed", str(seed),
             "--no-step-log", "true", "--no-warnings", "true", "--write-trips", "false"]
 
 
 def sample_routes(net: Path, targets: pd.DataFrame, folder: Path, *, seed: int, begin_s: float, end_s: float,
                   vtypes: Path, classes, extract: Path, via: bool) -> SampledDemand:
-    """``folder/routes.rou.xml`` meeting ``targets`` (``edge, hour, class_key, count``).
+    """``folder/routes.rou.xml`` meeting ``targets`` (``edge, hour, class_key, count``) over the
+    network ``net`` (anywhere; the tools run in ``folder``).
 
     ``via``: each candidate passes a target edge (a few counted stations); else plain random
     trips over the network (every street has a target).
@@ -109,8 +110,11 @@ def sample_routes(net: Path, targets: pd.DataFrame, folder: Path, *, seed: int, 
         t = targets[targets["class_key"] == key]
         edges = sorted(t.loc[t["count"] > 0, "edge"].unique())
         n = max(MIN_CANDIDATES, CANDIDATES_PER_EDGE * len(edges)) if via else NETWORK_CANDIDATES.get(key, 800)
-        cmd = [sys.executable, str(tools / "randomTrips.py"), "-n", net.name, "-o", f"cand.{key}.trips.xml",
-               *([] if via else ["-r", f"cand.{key}.rou.xml", "--duarouter-additional-files", vtypes.name]),
+        # randomTrips validates its trips with duarouter into -r (default routes.rou.xml): a file per
+        # class, or the parallel calls race for one
+        cmd = [sys.executable, str(tools / "randomTrips.py"), "-n", str(Path(net).resolve()),
+               "-o", f"cand.{key}.trips.xml", "-r", f"cand.{key}.{'checked' if via else 'rou'}.xml",
+               "--duarouter-additional-files", vtypes.name,
                "-b", repr(begin_s), "-e", repr(end_s), "--period", repr(span / n),
                "--seed", str(seed * 100 + i), "--prefix", f"c{key}", "--vclass", vclass_of(key, classes),
                "--trip-attributes", f'type="{key}"', "--fringe-factor", repr(FRINGE_FACTOR),

@@ -24,6 +24,10 @@ A scenario folder holds ``scenario.toml``::
     [weather]                      # optional: the weather of the solar comparison
     file = "site.epw"              # PVGIS TMY, EPW, SAM/NSRDB CSV or a monthly table (sbeh_yield.inputs.weather)
 
+    [demand]                       # optional: station counts the traffic must match (sbeh_yield.inputs.stations)
+    counts = "counts.csv"          # without `routes`: the run samples routes to them in place of [sumo]'s
+                                   # (sbeh_yield.traffic.counted_routes); the period is the hours counted
+
 Paths are relative to the scenario folder. ``begin_s``/``end_s`` may also sit at the top level.
 ``pos_m`` is the bump's leading edge along the lane [m] from the lane start, in driving direction.
 
@@ -60,7 +64,7 @@ from sbeh_yield.inputs.design import Design, load_design
 from sbeh_yield.inputs.validate import check_seed, check_seed_count
 from sbeh_yield.inputs.csvtable import LINE, read_csv_table
 from sbeh_yield.inputs.sumocfg import SumoConfig, read_sumocfg
-from sbeh_yield.inputs.stations import parse_demand
+from sbeh_yield.inputs.stations import counts_clock, counts_period, demand_counts, parse_demand, profile_from_counts
 from sbeh_yield.inputs.tomlio import check_keys, load_toml, number, resolve_path, table
 from sbeh_yield.inputs.vehicles import check_vtypes
 from sbeh_yield.inputs.design import available_designs
@@ -181,7 +185,8 @@ def load_scenario(path: str | Path) -> Scenario:
     check_keys(raw, _TOP_KEYS, file=toml_path)
     name, description, sources = _texts(raw, toml_path, base.name)
     assessment = _assessment_tables(raw, toml_path, name)
-    clock = parse_clock(raw.get("clock"), file=toml_path)
+    counts = demand_counts(raw.get("demand"), file=toml_path, base=base)  # timestamps may give the clock
+    clock = counts_clock(counts, parse_clock(raw.get("clock"), file=toml_path), file=toml_path)
     weather_file = _weather_file(raw, base, toml_path)
     types = daytypes.parse_day_types(raw.get("day_types"), file=toml_path, folder=base, calendar=clock is not None)
     if clock is not None:
@@ -233,7 +238,12 @@ def load_scenario(path: str | Path) -> Scenario:
         raise InputError(f"not a readable SUMO network ({type(err).__name__}: {err})",
                          file=net) from None
     bumps = read_bumps(bump_file, netobj, settings, base=base)
-    demand = parse_demand(raw.get("demand"), file=toml_path, base=base, net=netobj, bumps=bumps)
+    demand = parse_demand(raw.get("demand"), file=toml_path, base=base, net=netobj, bumps=bumps, route_files=routes,
+                          counts=counts)
+    if demand is not None and demand.needs_routes:
+        begin_s, end_s = counts_period(demand.counts, begin_s, end_s)
+        demand, assessment["hourly_profile"] = _counts_profile(demand, assessment["hourly_profile"],
+                                                               "hourly_profile" in raw, toml_path)
     designs = {d: load_design(d) for d in sorted(set(bumps["design"]))}
     vtypes = read_vtypes(list(routes) + list(adds))
     check_vtypes(vtypes)
@@ -247,6 +257,20 @@ def load_scenario(path: str | Path) -> Scenario:
                     sources=sources, day_types=types, designs=designs, **assessment, demand=demand,
                     sumo_options=dict(cfg.options) if cfg is not None else {},
                     sumo_ignored=dict(cfg.ignored) if cfg is not None else {})
+
+
+def _counts_profile(demand, profile: profiles.HourlyProfile, stated: bool, file: Path):
+    """Counts of a whole day give the hourly profile (named ``counts``) in place of the default
+    one; a stated ``[hourly_profile]`` is kept, with a note."""
+    shares = profile_from_counts(demand.counts)
+    if shares is None:
+        return demand, profile
+    if stated:
+        note = (f"the counts of {demand.counts.path.name} cover the whole day, but {file.name} states its "
+                f"[hourly_profile] ({profile.name}), which is kept")
+        return dataclasses.replace(demand, notes=(*demand.notes, note)), profile
+    return demand, profiles.HourlyProfile("counts", tuple(x / sum(shares) for x in shares),
+                                          f"{demand.counts.path}: each hour's share of the day's counts")
 
 
 def with_clock(scenario: Scenario, clock: Clock | None) -> Scenario:

@@ -19,14 +19,18 @@ allowed and not used: SUMO's drivers set the speeds) plus:
     count is of both directions; routes are sampled for an even split and the fit compares the
     sum. A bump or an ``edge:`` station has its own direction.
 
-``hour`` is ``0-23`` or an ISO timestamp on the hour. The scenario has no calendar clock: only
-the hour of a timestamp is used, and the counts must lie on one date. A station, hour and class
-may appear once; hours need not cover the day (the simulated window is the hours counted).
+``hour`` is ``0-23`` (an hour of the simulation clock) or an ISO timestamp on the hour
+(``2024-05-14T08:00``, or with its UTC offset ``2024-05-14T08:00+02:00``): a local wall-clock
+hour. Timestamps lie on one date, with one offset (or none), and are not mixed with plain
+hours; they set the scenario's clock where it states none (:func:`counts_clock`: midnight of
+that date, in the stated zone or at the timestamps' offset). A station, hour and class may
+appear once; hours need not cover the day (the simulated window is the hours counted).
 
 Bad input, one line naming the file, the line and the field: a station matching no road open
 to cars (within the radius), an unknown bump / node / way / edge, a station on a footway, a
 one-way road counted against its direction, an hour or class twice, a negative or fractional
-count, an unknown class, timestamps on two dates.
+count, an unknown class, timestamps on two dates or with two UTC offsets, timestamps mixed with
+plain hours.
 """
 
 from __future__ import annotations
@@ -34,6 +38,7 @@ from __future__ import annotations
 import csv
 import warnings
 import xml.etree.ElementTree as ET
+import dataclasses
 from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
@@ -42,6 +47,7 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield.errors import InputError
+from sbeh_yield.inputs.clock import Clock, dated_clock, offset_text
 from sbeh_yield.inputs.counts import COLUMNS as COUNT_FILE_COLUMNS, _count, _hour
 from sbeh_yield.inputs.csvtable import read_csv_table, read_text
 from sbeh_yield.inputs.sumotools import open_maybe_gz
@@ -56,6 +62,7 @@ DIRECTIONS = ("forward", "backward", "both")
 STATION_RADIUS_M = 30.0
 #: vClasses that make an edge a road open to cars for a station.
 CAR_CLASSES = ("passenger", "truck", "bus")
+SECONDS_PER_HOUR = 3600.0
 #: Columns of the stations table (:func:`resolve_stations`).
 STATION_COLUMNS = ("station", "direction", "edge", "bump_id", "line")
 
@@ -63,11 +70,13 @@ STATION_COLUMNS = ("station", "direction", "edge", "bump_id", "line")
 @dataclass(frozen=True)
 class StationCounts:
     """A read station counts file: ``counts`` (``station, direction, hour, class_key, count,
-    line``), the date of its timestamps (None: hours 0-23) and the file."""
+    line``), the date of its timestamps (None: hours 0-23), their UTC offset (``"+02:00"``; None:
+    none given) and the file."""
 
     path: Path
     counts: pd.DataFrame
     date: str | None = None
+    utc_offset: str | None = None
 
     @property
     def hours(self) -> list[int]:
@@ -79,7 +88,7 @@ def read_station_counts(path: str | Path, classes=None) -> StationCounts:
     path = Path(path)
     classes = load_vehicle_classes() if classes is None else classes
     header, rows = _station_rows(path)
-    records, dates = [], set()
+    records, dates, offsets, plain = [], set(), set(), None
     for line, cells in rows:
         if len(cells) != len(header):
             raise InputError(f"{len(cells)} fields, the header has {len(header)}", file=path, field=f"line {line}")
@@ -92,11 +101,21 @@ def read_station_counts(path: str | Path, classes=None) -> StationCounts:
             raise InputError(f"direction must be one of {', '.join(DIRECTIONS)}, got {row['direction']!r}",
                              file=path, field=f"line {line}, direction")
         hour = _hour(row["hour"], path, line)
-        if isinstance(hour, datetime):
+        stamped = isinstance(hour, datetime)
+        if plain is not None and plain[0] != stamped:
+            raise InputError(f"{'a timestamp' if stamped else 'a plain hour'} after "
+                             f"{'plain hours' if plain[0] else 'timestamps'} (line {plain[1]}): give every hour "
+                             "the same way", file=path, field=f"line {line}, hour")
+        plain = plain or (stamped, line)
+        if stamped:
             dates.add(hour.date().isoformat())
             if len(dates) > 1:
-                raise InputError(f"timestamps on two dates ({', '.join(sorted(dates))}): the scenario has no "
-                                 "calendar clock, give one day of counts", file=path, field=f"line {line}, hour")
+                raise InputError(f"timestamps on two dates ({', '.join(sorted(dates))}): a run simulates one day, "
+                                 "give one day of counts", file=path, field=f"line {line}, hour")
+            offsets.add(_offset(row["hour"]))
+            if len(offsets) > 1:
+                raise InputError(f"timestamps with two UTC offsets ({', '.join(sorted(map(str, offsets)))}): give "
+                                 "every hour with the same offset, or none", file=path, field=f"line {line}, hour")
             hour = hour.hour
         cls = row["class"].strip()
         if cls not in classes:
@@ -106,7 +125,13 @@ def read_station_counts(path: str | Path, classes=None) -> StationCounts:
     df = pd.DataFrame(records, columns=["station", "direction", "hour", "class_key", "count", "line"])
     _check_once(df, path)
     return StationCounts(path, df.astype({"hour": "int64", "count": "int64", "line": "int64"}),
-                         next(iter(dates)) if dates else None)
+                         next(iter(dates)) if dates else None, next(iter(offsets)) if offsets else None)
+
+
+def _offset(cell: str) -> str | None:
+    """The UTC offset a (valid) ISO timestamp carries, as ``+HH:MM``; None without one."""
+    off = datetime.fromisoformat(cell.strip()).utcoffset()
+    return None if off is None else offset_text(off)
 
 
 def _station_rows(path: Path):
@@ -300,26 +325,50 @@ def node_positions(extract: str | Path, wanted: set[str]) -> dict[str, tuple[flo
 
 # --- the scenario's [demand] table ------------------------------------------------------------------
 
-DEMAND_KEYS = {"mode", "counts", "stations", "station_radius_m", "notes"}
+DEMAND_KEYS = {"mode", "counts", "stations", "station_radius_m", "routes", "notes"}
 MODES = ("counts", "road_class", "random")
+#: What ``sbeh-yield osm`` writes beside a scenario it built (an old build's sampled routes are
+#: its ``routes.rou.xml``, named by no ``[demand] routes`` key).
+OSM_BUILD_FILE, OSM_ROUTES = "osm_build.json", "routes.rou.xml"
 
 
 @dataclass(frozen=True)
 class DemandSpec:
     """A scenario's ``[demand]``: how its demand was made (``mode``), the counts it must match and
-    their stations (``counts`` mode), and notes (e.g. stations the routes cannot reach)."""
+    their stations (``counts`` mode), the route file sampled to them (``routes``; None in counts
+    mode: the run samples them, :mod:`sbeh_yield.traffic.counted_routes`), and notes (e.g.
+    stations the routes cannot reach). ``sampled``: what the run's sampling made (provenance)."""
 
     mode: str
     counts: StationCounts | None = None
     stations: pd.DataFrame | None = None
     notes: tuple[str, ...] = ()
+    routes: Path | None = None
+    sampled: dict | None = None
+
+    @property
+    def needs_routes(self) -> bool:
+        """Counts with no routes sampled to them yet: the run samples them."""
+        return self.mode == "counts" and self.routes is None
 
     def files(self) -> list[Path]:
         """The files the demand reads (they enter the run's unit keys)."""
         return [] if self.counts is None else [self.counts.path]
 
 
-def parse_demand(table, *, file: Path, base: Path, net, bumps: pd.DataFrame) -> DemandSpec | None:
+def demand_counts(table, *, file: Path, base: Path) -> StationCounts | None:
+    """The station counts of a ``[demand]`` table in counts mode, read and checked (None: no
+    counts); read before the rest of the scenario, since their timestamps may set its clock."""
+    if not isinstance(table, dict):
+        return None
+    mode = table.get("mode", "counts" if "counts" in table else None)
+    if mode != "counts" or "counts" not in table:
+        return None
+    return read_station_counts(_file(base, table["counts"], file, "demand.counts"))
+
+
+def parse_demand(table, *, file: Path, base: Path, net, bumps: pd.DataFrame, route_files=(),
+                 counts: StationCounts | None = None) -> DemandSpec | None:
     """``[demand]`` of a scenario.toml::
 
         [demand]
@@ -327,10 +376,15 @@ def parse_demand(table, *, file: Path, base: Path, net, bumps: pd.DataFrame) -> 
         counts = "counts.csv"       # station counts (this module's format)
         stations = "stations.csv"   # optional: the stations resolved at build time
         station_radius_m = 30.0     # a geo: station matches a road this close
+        routes = "routes.rou.xml"   # optional: the route file already sampled to the counts (one of
+                                    # the scenario's route files; sbeh-yield osm writes it)
         notes = ["..."]
 
     ``counts`` without ``stations`` resolves the stations against the network here (``node/``
-    stations then need a bump with that ``osm_id``). None when there is no table.
+    stations then need a bump with that ``osm_id``). Counts without ``routes``: the run samples
+    routes to them in place of the scenario's own (an OSM build older than the key: its
+    ``routes.rou.xml`` are). ``route_files``: the scenario's; ``counts``: already read
+    (:func:`demand_counts`). None when there is no table.
     """
     if table is None:
         return None
@@ -343,12 +397,13 @@ def parse_demand(table, *, file: Path, base: Path, net, bumps: pd.DataFrame) -> 
     notes = table.get("notes", [])
     if not (isinstance(notes, list) and all(isinstance(n, str) for n in notes)):
         raise InputError(f"expected a list of texts, got {notes!r}", file=file, field="demand.notes")
+    routes = _sampled_routes(table, base, file, route_files)
     if mode != "counts":
-        return DemandSpec(mode, notes=tuple(notes))
+        return DemandSpec(mode, notes=tuple(notes), routes=routes)
     if "counts" not in table:
         raise InputError("missing value (the station counts file)", file=file, field="demand.counts")
     counts_path = _file(base, table["counts"], file, "demand.counts")
-    counts = read_station_counts(counts_path)
+    counts = counts if counts is not None and counts.path == counts_path else read_station_counts(counts_path)
     radius = number(table, "station_radius_m", file=file, where="demand", positive=True, default=STATION_RADIUS_M)
     if "stations" in table:
         spath = _file(base, table["stations"], file, "demand.stations")
@@ -370,7 +425,85 @@ def parse_demand(table, *, file: Path, base: Path, net, bumps: pd.DataFrame) -> 
     else:
         stations = resolve_stations(counts, net, bumps, radius_m=radius).drop(columns="line")
     stations["bump_id"] = stations["bump_id"].fillna("").astype(str)
-    return DemandSpec("counts", counts, stations.reset_index(drop=True), tuple(notes))
+    if routes is None and "stations" in table and (base / OSM_BUILD_FILE).is_file():
+        routes = next((p for p in route_files if Path(p).name == OSM_ROUTES), None)  # an older OSM build's
+    return DemandSpec("counts", counts, stations.reset_index(drop=True), tuple(notes), routes)
+
+
+def _sampled_routes(table: dict, base: Path, file: Path, route_files) -> Path | None:
+    """``[demand] routes``: one of the scenario's route files (None: not given)."""
+    if "routes" not in table:
+        return None
+    path = _file(base, table["routes"], file, "demand.routes")
+    if path not in {Path(p).resolve() for p in route_files}:
+        raise InputError(f"{path.name} is not one of the scenario's route files ([sumo] routes or its configuration's "
+                         "route-files): name the routes sampled to the counts that the scenario drives, or leave "
+                         "routes out and the run samples them", file=file, field="demand.routes")
+    return path
+
+
+# --- the counts and the scenario's period, profile and clock ---------------------------------------
+
+def counts_window(counts: StationCounts, window: tuple[int, int] | None, path) -> tuple[int, int]:
+    """``[first, end)`` hours simulated: ``window`` (inside the counted hours) or the hours counted."""
+    hours = counts.hours
+    lo, hi = (hours[0], hours[-1] + 1) if window is None else window
+    if not 0 <= lo < hi <= 24:
+        raise InputError(f"expected hours H1-H2 with 0 <= H1 < H2 <= 24, got {lo}-{hi}", field="--window")
+    if window is not None and not any(lo <= h < hi for h in hours):
+        raise InputError(f"no count in the hours {lo}-{hi} (counted: {hours[0]}-{hours[-1] + 1})", file=path,
+                         field="--window")
+    return lo, hi
+
+
+def counts_period(counts: StationCounts, begin_s: float, end_s: float) -> tuple[float, float]:
+    """The simulated period [s] of a scenario driven by routes sampled to ``counts``: the hours
+    counted, which must lie within the scenario's own period ``begin_s``-``end_s``."""
+    lo, hi = counts_window(counts, None, counts.path)
+    for r in counts.counts.sort_values("line").itertuples():
+        if not (begin_s <= r.hour * SECONDS_PER_HOUR and (r.hour + 1) * SECONDS_PER_HOUR <= end_s):
+            raise InputError(f"hour {r.hour} ({r.hour * SECONDS_PER_HOUR:g}-{(r.hour + 1) * SECONDS_PER_HOUR:g} s) is "
+                             f"outside the scenario's period {begin_s:g}-{end_s:g} s: the run simulates the hours "
+                             "counted, within it", file=counts.path, field=f"line {r.line}, hour")
+    return lo * SECONDS_PER_HOUR, hi * SECONDS_PER_HOUR
+
+
+def profile_from_counts(counts: StationCounts) -> list[float] | None:
+    """Percent of the day per hour (all stations and classes) when the counts cover 24 hours."""
+    if counts.hours != list(range(24)):
+        return None
+    per_hour = counts.counts.groupby("hour")["count"].sum().reindex(range(24), fill_value=0)
+    total = float(per_hour.sum())
+    return None if total <= 0 else [round(100.0 * v / total, 6) for v in per_hour]
+
+
+def counts_clock(counts: StationCounts | None, clock: Clock | None, *, file: Path, timezone: str | None = None
+                 ) -> Clock | None:
+    """The clock of a scenario with ``counts``: ``clock`` (stated) or, where none is stated and the
+    counts carry timestamps, midnight of their date (:func:`sbeh_yield.inputs.clock.dated_clock`:
+    in ``timezone``, else at the timestamps' UTC offset, else UTC). A stated clock must start at
+    midnight of the counts' date (a count's hour ``h`` is simulated from ``h x 3600`` s), at
+    their offset; else one line naming ``file``'s ``[clock]``."""
+    if counts is None or counts.date is None:
+        return clock
+    what = f"the timestamps of {counts.path.name}"
+    if clock is None:
+        return dated_clock(counts.date, timezone, counts.utc_offset, what=what, file=counts.path,
+                           field="hour" if timezone is None else "--timezone")
+    local = clock.start.tz_localize(None)
+    if local.date().isoformat() != counts.date:
+        raise InputError(f"the clock starts on {local.date().isoformat()}, the counts of {counts.path.name} are of "
+                         f"{counts.date}: state start = \"{counts.date}T00:00\" or leave [clock] out (the counts "
+                         "then set it)", file=file, field="clock.start")
+    if clock.offset_s != 0.0:
+        raise InputError(f"the clock starts at {local.time().isoformat('minutes')}, not midnight: a count's hour h of "
+                         f"{counts.path.name} is simulated from h x 3600 s, so state start = \"{counts.date}T00:00\"",
+                         file=file, field="clock.start")
+    if counts.utc_offset is not None and offset_text(clock.start.utcoffset()) != counts.utc_offset:
+        raise InputError(f"the counts of {counts.path.name} carry the UTC offset {counts.utc_offset}, the clock's zone "
+                         f"{clock.timezone} has {offset_text(clock.start.utcoffset())} on {counts.date}", file=file,
+                         field="clock.timezone")
+    return dataclasses.replace(clock, origin=f"{clock.origin}; on the date of {what}")
 
 
 def _file(base: Path, rel, file: Path, fieldname: str) -> Path:
@@ -390,5 +523,6 @@ def geh(simulated, counted):
     return np.sqrt(np.divide(2.0 * (m - c) ** 2, s, out=np.zeros_like(s), where=s > 0))
 
 
-__all__ = ["DemandSpec", "parse_demand", "StationCounts", "read_station_counts", "resolve_stations", "node_positions", "geh",
+__all__ = ["DemandSpec", "parse_demand", "demand_counts", "counts_window", "counts_period", "profile_from_counts",
+           "counts_clock", "StationCounts", "read_station_counts", "resolve_stations", "node_positions", "geh",
            "STATION_RADIUS_M", "COLUMNS", "STATION_COLUMNS"]

@@ -281,6 +281,11 @@ class _Report:
                                "routeSampler.py; its spread enters the uncertainty budget as demand uncertainty",
                  "random": "uniform random trips over the whole network (randomTrips.py), not counted"}
         lead = [f"Traffic: {words.get(mode, 'the scenario own demand')}."]
+        routes = self.p.get("demand_routes")
+        if routes:
+            lead.append(f"The run sampled these routes to the counts ({sum(routes.get('vehicles', {}).values()):,} "
+                        f"vehicles, seed {routes.get('seed')}) and drove them IN PLACE OF the scenario's own routes "
+                        f"({', '.join(routes.get('replaced') or []) or 'none'}).")
         warnings_, tables = [], []
         if mode in ("road_class", "random"):
             warnings_.append("The demand is not a count at these streets: the energy scales with the vehicles over a "
