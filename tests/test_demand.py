@@ -207,6 +207,31 @@ def test_a_station_the_routes_cannot_reach_gets_a_note(tmp_path):
         return sorted(map(tuple, spec.stations[["station", "direction", "edge", "bump_id"]].astype(str).to_numpy()))
 
     assert rows(again.demand) == rows(sc.demand)
+    # the build names its sampled routes; a build from before the key: its routes.rou.xml are they
+    assert 'routes = "routes.rou.xml"' in toml and sc.demand.routes.name == "routes.rou.xml"
+    (tmp_path / "s" / "scenario.toml").write_text(toml.replace('routes = "routes.rou.xml"\n', ""))
+    old = load_scenario(tmp_path / "s")
+    assert old.demand.routes == sc.demand.routes and not old.demand.needs_routes
+
+
+def test_count_timestamps_give_the_built_scenarios_clock(tmp_path, capsys):
+    extract = _extract(tmp_path / "grid.osm")
+    counts = _counts(tmp_path / "c.csv", ["way/13,both,2024-05-14T07:00+02:00,passenger_car,20"])
+    assert main(["osm", str(extract), "--counts", str(counts), "--out", str(tmp_path / "s"),
+                 "--timezone", "Europe/Berlin"]) == 0
+    toml = (tmp_path / "s" / "scenario.toml").read_text()
+    assert 'start = "2024-05-14T00:00"\ntimezone = "Europe/Berlin"' in toml and "# From the timestamps of c.csv" in toml
+    from sbeh_yield.inputs.scenario import load_scenario
+
+    clock = load_scenario(tmp_path / "s").clock
+    assert clock.start.isoformat() == "2024-05-14T00:00:00+02:00" and "timestamps of counts.csv" in clock.origin
+    assert json.loads((tmp_path / "s" / "osm_build.json").read_text())["clock"]["timezone"] == "Europe/Berlin"
+    # a zone whose offset that day is not the counts': one line, nothing written
+    capsys.readouterr()
+    assert main(["osm", str(extract), "--counts", str(counts), "--out", str(tmp_path / "t"),
+                 "--timezone", "America/New_York"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--timezone" in err[0] and "+02:00" in err[0] and not (tmp_path / "t").exists()
 
 
 def test_without_counts_the_demand_follows_road_classes(tmp_path):

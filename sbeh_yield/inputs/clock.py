@@ -133,6 +133,7 @@ def override(clock: Clock | None, start=None, timezone=None, country=None, *, sc
     """
     if start is None and timezone is None and country is None:
         return clock
+    rezoned = start is None
     if start is None:
         if clock is None or clock.assumed:
             raise InputError(f"--timezone/--country need a start: {HOW_TO_STATE}", field="--start")
@@ -142,7 +143,7 @@ def override(clock: Clock | None, start=None, timezone=None, country=None, *, sc
         country, sub = clock.country, clock.subdivision
     else:
         sub = None
-    if start is None and clock is not None and not clock.assumed:  # a re-zoned clock keeps saying where it is from
+    if rezoned:  # a re-zoned clock keeps saying where it is from
         return make_clock(clock.start.tz_localize(None).isoformat(), tz, country, sub, where="--",
                           origin=f"{clock.origin}; its local time placed in {tz} by --timezone/--country")
     return make_clock(start, tz, country, sub, origin="given on the command line (--start/--timezone)", where="--")

@@ -3,7 +3,8 @@
 - :func:`count_targets`: a station's count on its edge; a count of both directions is split
   evenly between them (the larger half first).
 - :func:`road_class_targets`: every street of a class of ``data/road_class_demand.toml`` gets
-  the middle of its AADT range (halved per direction on a two-way road) times the hourly
+  the middle of its AADT range (halved per direction on a two-way road, and on each carriageway
+  of a divided road, which OSM maps as two one-way ways) times the hourly
   profile's share of the hour, split into cars, trucks (``rigid_truck``) and buses by the
   class's shares. The range's spread is the demand uncertainty it carries
   (:func:`demand_uncertainty_pct`).
@@ -89,9 +90,48 @@ def highway_of(edge) -> str:
     return t.split(".", 1)[1] if t.startswith("highway.") else t
 
 
-def _two_way(edge) -> bool:
-    """An edge runs back from its end to its start beside it (the road is two-way)."""
-    return any(o.getToNode() is edge.getFromNode() for o in edge.getToNode().getOutgoing())
+#: A one-way edge with an edge of its class running the other way within this distance [m] is a
+#: carriageway of a divided road (OSM maps each as a one-way way): the two halves' centre lines
+#: are two lanes and a median apart, 10-20 m in a town (engineering value; parallel streets of
+#: a block are further apart).
+CARRIAGEWAY_M = 25.0
+#: ... and "the other way" is a heading at least this far from the edge's own [deg].
+OPPOSITE_DEG = 135.0
+
+
+def _two_way(edge, net=None) -> bool:
+    """The edge's road carries both directions: an edge runs back from its end to its start beside
+    it, or (with ``net``) the edge is one carriageway of a divided road (:func:`_carriageway`)."""
+    if any(o.getToNode() is edge.getFromNode() for o in edge.getToNode().getOutgoing()):
+        return True
+    return net is not None and _carriageway(edge, net)
+
+
+def _heading(edge) -> float:
+    (x0, y0), (x1, y1) = edge.getFromNode().getCoord(), edge.getToNode().getCoord()
+    return math.degrees(math.atan2(y1 - y0, x1 - x0))
+
+
+def _carriageway(edge, net) -> bool:
+    """A one-way edge with a one-way edge of the same OSM highway class heading the other way
+    within :data:`CARRIAGEWAY_M` of its middle."""
+    import warnings
+
+    from sumolib import geomhelper
+
+    shape = edge.getShape()
+    x, y = geomhelper.positionAtShapeOffset(shape, geomhelper.polyLength(shape) / 2.0)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", UserWarning)  # "rtree not available"
+        near = net.getNeighboringEdges(x, y, CARRIAGEWAY_M, includeJunctions=False)
+    own, hw = _heading(edge), highway_of(edge)
+    for other, _ in near:
+        if other is edge or other.getFunction() == "internal" or highway_of(other) != hw or _two_way(other):
+            continue
+        turn = abs((_heading(other) - own + 180.0) % 360.0 - 180.0)
+        if turn >= OPPOSITE_DEG:
+            return True
+    return False
 
 
 def road_class_targets(net, table: RoadTable, profile, hours: list[int], car_edge) -> pd.DataFrame:
@@ -103,7 +143,7 @@ def road_class_targets(net, table: RoadTable, profile, hours: list[int], car_edg
         rc = table.classes.get(highway_of(edge))
         if rc is None:
             continue
-        per_dir = rc.aadt_mid / (2.0 if _two_way(edge) else 1.0)
+        per_dir = rc.aadt_mid / (2.0 if _two_way(edge, net) else 1.0)
         for h in hours:
             total = per_dir * profile.shares[h]
             for key, share in ((CAR, 1.0 - rc.heavy_share), (TRUCK, rc.heavy_share - rc.bus_share), (BUS, rc.bus_share)):
