@@ -157,6 +157,38 @@ def test_road_class_targets_follow_the_table(net):
     assert 30 < res.uncertainty_pct < 60  # 80-700 veh/d as a uniform range
 
 
+def test_divided_roads_halve_the_aadt_per_carriageway_and_links_carry_no_target(tmp_path):
+    """A primary road north of the grid mapped as two one-way ways 15 m apart, a one-way
+    primary_link from it into the grid: the carriageways get half the AADT each, the link none."""
+    import sumolib
+    from sbeh_yield.inputs.hourly_profile import load_hourly_profiles
+
+    pts = {301: (0, 900), 302: (600, 900), 303: (0, 915), 304: (600, 915)}
+    nodes = "".join(f'<node id="{n}" lat="{_lonlat(*xy)[1]:.7f}" lon="{_lonlat(*xy)[0]:.7f}" version="1"/>'
+                    for n, xy in pts.items())
+    def way(i, refs, **tags):
+        return (f'<way id="{i}" version="1">' + "".join(f'<nd ref="{r}"/>' for r in refs)
+                + "".join(f'<tag k="{k}" v="{v}"/>' for k, v in tags.items()) + "</way>")
+
+    ways = (way(50, [301, 302], highway="primary", oneway="yes") + way(51, [304, 303], highway="primary", oneway="yes")
+            + way(52, [302, 9], highway="primary_link", oneway="yes") + way(53, [7, 301], highway="residential")
+            + way(54, [303, 301], highway="residential") + way(55, [302, 304], highway="residential"))
+    extract = write_extract(tmp_path / "dual.osm", extra_nodes=nodes, extra_ways=ways)
+    osm.build_network(extract, tmp_path)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        net = sumolib.net.readNet(str(tmp_path / "net.xml"))
+    table = rd.load_road_classes()
+    profile = next(iter(load_hourly_profiles().values()))
+    t = rd.road_class_targets(net, table, profile, [7], lambda e: True)
+    hw = {e.getID(): rd.highway_of(e) for e in net.getEdges()}
+    primary = t[t["edge"].map(hw) == "primary"].groupby("edge")["count"].sum()
+    half = table.classes["primary"].aadt_mid / 2.0 * profile.shares[7]
+    assert len(primary) >= 2 and all(abs(n - half) <= 2 for n in primary), primary  # half, not the whole
+    assert "primary_link" in set(hw.values()) and not (t["edge"].map(hw) == "primary_link").any()
+    assert {"primary_link", "secondary_link", "tertiary_link"} <= set(table.skip)
+
+
 def test_road_class_table_is_sourced():
     table = rd.load_road_classes()
     assert {"aadt", "heavy_share", "bus_share", "functional_class", "skip"} <= set(table.sources)
