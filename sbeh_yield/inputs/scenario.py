@@ -259,7 +259,7 @@ def load_scenario(path: str | Path) -> Scenario:
                     sumo_ignored=dict(cfg.ignored) if cfg is not None else {})
 
 
-def _counts_profile(demand, profile: profiles.HourlyProfile, stated: bool, file: Path):
+def _counts_profile(demand, profile: profile_table.HourlyProfile, stated: bool, file: Path):
     """Counts of a whole day give the hourly profile (named ``counts``) in place of the default
     one; a stated ``[hourly_profile]`` is kept, with a note."""
     shares = profile_from_counts(demand.counts)
@@ -269,8 +269,8 @@ def _counts_profile(demand, profile: profiles.HourlyProfile, stated: bool, file:
         note = (f"the counts of {demand.counts.path.name} cover the whole day, but {file.name} states its "
                 f"[hourly_profile] ({profile.name}), which is kept")
         return dataclasses.replace(demand, notes=(*demand.notes, note)), profile
-    return demand, profiles.HourlyProfile("counts", tuple(x / sum(shares) for x in shares),
-                                          f"{demand.counts.path}: each hour's share of the day's counts")
+    return demand, profile_table.HourlyProfile("counts", tuple(x / sum(shares) for x in shares),
+                                               f"{demand.counts.path}: each hour's share of the day's counts")
 
 
 def with_clock(scenario: Scenario, clock: Clock | None) -> Scenario:
