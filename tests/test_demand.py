@@ -157,6 +157,38 @@ def test_road_class_targets_follow_the_table(net):
     assert 30 < res.uncertainty_pct < 60  # 80-700 veh/d as a uniform range
 
 
+def test_divided_roads_halve_the_aadt_per_carriageway_and_links_carry_no_target(tmp_path):
+    """A primary road north of the grid mapped as two one-way ways 15 m apart, a one-way
+    primary_link from it into the grid: the carriageways get half the AADT each, the link none."""
+    import sumolib
+    from sbeh_yield.inputs.hourly_profile import load_hourly_profiles
+
+    pts = {301: (0, 900), 302: (600, 900), 303: (0, 915), 304: (600, 915)}
+    nodes = "".join(f'<node id="{n}" lat="{_lonlat(*xy)[1]:.7f}" lon="{_lonlat(*xy)[0]:.7f}" version="1"/>'
+                    for n, xy in pts.items())
+    def way(i, refs, **tags):
+        return (f'<way id="{i}" version="1">' + "".join(f'<nd ref="{r}"/>' for r in refs)
+                + "".join(f'<tag k="{k}" v="{v}"/>' for k, v in tags.items()) + "</way>")
+
+    ways = (way(50, [301, 302], highway="primary", oneway="yes") + way(51, [304, 303], highway="primary", oneway="yes")
+            + way(52, [302, 9], highway="primary_link", oneway="yes") + way(53, [7, 301], highway="residential")
+            + way(54, [303, 301], highway="residential") + way(55, [302, 304], highway="residential"))
+    extract = write_extract(tmp_path / "dual.osm", extra_nodes=nodes, extra_ways=ways)
+    osm.build_network(extract, tmp_path)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        net = sumolib.net.readNet(str(tmp_path / "net.xml"))
+    table = rd.load_road_classes()
+    profile = next(iter(load_hourly_profiles().values()))
+    t = rd.road_class_targets(net, table, profile, [7], lambda e: True)
+    hw = {e.getID(): rd.highway_of(e) for e in net.getEdges()}
+    primary = t[t["edge"].map(hw) == "primary"].groupby("edge")["count"].sum()
+    half = table.classes["primary"].aadt_mid / 2.0 * profile.shares[7]
+    assert len(primary) >= 2 and all(abs(n - half) <= 2 for n in primary), primary  # half, not the whole
+    assert "primary_link" in set(hw.values()) and not (t["edge"].map(hw) == "primary_link").any()
+    assert {"primary_link", "secondary_link", "tertiary_link"} <= set(table.skip)
+
+
 def test_road_class_table_is_sourced():
     table = rd.load_road_classes()
     assert {"aadt", "heavy_share", "bus_share", "functional_class", "skip"} <= set(table.sources)
@@ -207,6 +239,31 @@ def test_a_station_the_routes_cannot_reach_gets_a_note(tmp_path):
         return sorted(map(tuple, spec.stations[["station", "direction", "edge", "bump_id"]].astype(str).to_numpy()))
 
     assert rows(again.demand) == rows(sc.demand)
+    # the build names its sampled routes; a build from before the key: its routes.rou.xml are they
+    assert 'routes = "routes.rou.xml"' in toml and sc.demand.routes.name == "routes.rou.xml"
+    (tmp_path / "s" / "scenario.toml").write_text(toml.replace('routes = "routes.rou.xml"\n', ""))
+    old = load_scenario(tmp_path / "s")
+    assert old.demand.routes == sc.demand.routes and not old.demand.needs_routes
+
+
+def test_count_timestamps_give_the_built_scenarios_clock(tmp_path, capsys):
+    extract = _extract(tmp_path / "grid.osm")
+    counts = _counts(tmp_path / "c.csv", ["way/13,both,2024-05-14T07:00+02:00,passenger_car,20"])
+    assert main(["osm", str(extract), "--counts", str(counts), "--out", str(tmp_path / "s"),
+                 "--timezone", "Europe/Berlin"]) == 0
+    toml = (tmp_path / "s" / "scenario.toml").read_text()
+    assert 'start = "2024-05-14T00:00"\ntimezone = "Europe/Berlin"' in toml and "# From the timestamps of c.csv" in toml
+    from sbeh_yield.inputs.scenario import load_scenario
+
+    clock = load_scenario(tmp_path / "s").clock
+    assert clock.start.isoformat() == "2024-05-14T00:00:00+02:00" and "timestamps of counts.csv" in clock.origin
+    assert json.loads((tmp_path / "s" / "osm_build.json").read_text())["clock"]["timezone"] == "Europe/Berlin"
+    # a zone whose offset that day is not the counts': one line, nothing written
+    capsys.readouterr()
+    assert main(["osm", str(extract), "--counts", str(counts), "--out", str(tmp_path / "t"),
+                 "--timezone", "America/New_York"]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--timezone" in err[0] and "+02:00" in err[0] and not (tmp_path / "t").exists()
 
 
 def test_without_counts_the_demand_follows_road_classes(tmp_path):
