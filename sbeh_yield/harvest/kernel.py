@@ -30,8 +30,8 @@ profile input is linear in time. So:
   RK4 stages are one loop around one right-hand side (numba compiles it once, LLVM unrolls it),
   a new mode's rates and events are a step of zero length (:func:`_mode_start`); the root
   finders' interpolant and the end slopes of the grazing check (:func:`_first_event`) evaluate
-  the event functions through one compiled copy (:func:`_events_of`, a call: inlined there
-  too it added a quarter to the first compile for no measured speed);
+  the event functions through one compiled copy (:func:`_events_of`, a call: a second inlined
+  copy lengthens the first compile, benchmarks/README.md);
   what only an event runs (:func:`_settle`, :func:`_switch`, :func:`_redo_to_event`, the root
   finders, the stop and clutch impacts, the rated chain's pieces) is a call;
 * energy terms (electrical, mechanical, tire work) integrated as extra RK4 states, impact

@@ -18,7 +18,7 @@ Time base: SUMO's instant loops and FCD; SUMO's E1 loops report the same entry o
 (tested). Counts per (bump, lane) equal an E1 loop's ``nVehEntered`` at the same place.
 
 The records are parsed incrementally while SUMO runs (:func:`parse_records`: vectorized over
-the bytes, quote positions and Arrow casts, several times faster than a regular expression:
+the bytes, quote positions and Arrow casts rather than a regular expression, for speed:
 benchmarks/README.md). Finished crossings go to a scratch file; the tables are built once,
 after SUMO has closed and its freed heap has gone back to the system, so the peak memory does
 not grow with the period. Where the caller asks for it (``fork_sumo``), libsumo steps in a
