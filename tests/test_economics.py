@@ -84,17 +84,6 @@ def daily_table(values_wh, bump="b1", duration_s=86400.0):
                          "energy_delivered_wh": values_wh, "vehicles": 100})
 
 
-def test_bump_energy_p90_is_the_value_exceeded_on_nine_days_in_ten():
-    v = np.arange(1.0, 11.0) * 100.0  # Wh per day, 10 seed-days
-    e = ec.bump_energy(daily_table(v)).iloc[0]
-    assert e["energy_delivered_kwh_per_day_p50"] == pytest.approx(np.median(v) / 1000)
-    assert e["energy_delivered_kwh_per_day_p90"] == pytest.approx(np.percentile(v, 10) / 1000)
-    assert (v / 1000 >= e["energy_delivered_kwh_per_day_p90"]).mean() >= 0.9
-    half = ec.bump_energy(daily_table(v / 2, duration_s=43200.0)).iloc[0]  # half a day simulated: scaled
-    assert half["energy_delivered_kwh_per_day_mean"] == pytest.approx(e["energy_delivered_kwh_per_day_mean"])
-    assert half["simulated_hours_per_day"] == 12.0
-
-
 def test_a_year_weights_the_day_types_and_fills_the_days_not_run():
     rows = [dict(seed=s, bump_id="b1", day=0, day_type=dt, duration_s=86400.0, energy_delivered_wh=wh)
             for s in (1, 2) for dt, wh in (("weekday", 1000.0), ("sunday", 500.0))]

@@ -210,3 +210,19 @@ def test_result_repr_is_short_and_has_the_headline():
     html = result._repr_html_()
     assert html.startswith("<div>") and "<table>" in html and LABELS["energy_delivered_kwh_per_day_p50"] in html
     assert num(p50) in html and len(html) < 20_000
+
+
+def test_the_headline_p90_is_the_value_exceeded_on_nine_seed_days_in_ten():
+    """P50 the median, P90 the 10th percentile of the seed-days; half a day simulated is scaled to a day."""
+    def daily_table(values_wh, duration_s=86400.0):
+        return pd.DataFrame({"seed": np.arange(len(values_wh)), "bump_id": "b1", "day": 0, "duration_s": duration_s,
+                             "energy_delivered_wh": values_wh, "vehicles": 100})
+
+    v = np.arange(1.0, 11.0) * 100.0  # Wh per day, 10 seed-days
+    e = headline({"daily": daily_table(v)}).iloc[0]
+    assert e["energy_delivered_kwh_per_day_p50"] == pytest.approx(np.median(v) / 1000)
+    assert e["energy_delivered_kwh_per_day_p90"] == pytest.approx(np.percentile(v, 10) / 1000)
+    assert (v / 1000 >= e["energy_delivered_kwh_per_day_p90"]).mean() >= 0.9
+    half = headline({"daily": daily_table(v / 2, duration_s=43200.0)}).iloc[0]  # half a day simulated: scaled
+    assert half["energy_delivered_kwh_per_day_mean"] == pytest.approx(e["energy_delivered_kwh_per_day_mean"])
+    assert half["vehicles_per_day"] == 2 * e["vehicles_per_day"]

@@ -225,42 +225,6 @@ def _groups(df: pd.DataFrame) -> list[str]:
     return [c for c in ("design", "day_type") if c in df.columns and df[c].nunique() > 1] + ["bump_id"]
 
 
-def bump_energy(daily: pd.DataFrame, per_window: bool = False) -> pd.DataFrame:
-    """Delivered energy per bump per day: mean, P50 and P90 over the simulated seed-days.
-
-    Parameters
-    ----------
-    daily : DataFrame
-        :func:`sbeh_yield.budgets.energy.daily_budget`: ``seed, bump_id, day, duration_s,
-        energy_delivered_wh`` (``design``, ``day_type`` kept apart where several).
-
-    Returns
-    -------
-    DataFrame
-        ``[design, day_type,] bump_id, seed_days, simulated_hours_per_day,
-        energy_delivered_kwh_per_day_mean, _p50, _p90``. Each seed-day is scaled to 24 h from its
-        simulated part (``duration_s``); P90 is the value exceeded on 90 % of the seed-days (the
-        10th percentile), P50 the median, as in energy-yield assessments. ``per_window``: a window
-        without a clock, not scaled (the ``_per_day_`` columns then hold the energy in the window).
-    """
-    need = ["seed", "bump_id", "day", "duration_s", "energy_delivered_wh"]
-    missing = [c for c in need if c not in daily.columns]
-    if missing:
-        raise InputError(f"missing column(s) {', '.join(missing)}", field="daily")
-    df = daily[daily["duration_s"] > 0].copy()
-    df["kwh_per_day"] = df["energy_delivered_wh"] / 1000.0 * (1.0 if per_window else 86400.0 / df["duration_s"])
-    rows = []
-    for key, g in df.groupby(_groups(df), sort=True):
-        key = key if isinstance(key, tuple) else (key,)
-        v = g["kwh_per_day"].to_numpy(dtype=float)
-        rows.append({**dict(zip(_groups(df), key)), "seed_days": len(v),
-                     "simulated_hours_per_day": float(g["duration_s"].mean()) / 3600.0,
-                     "energy_delivered_kwh_per_day_mean": float(v.mean()),
-                     "energy_delivered_kwh_per_day_p50": float(np.percentile(v, 50)),
-                     "energy_delivered_kwh_per_day_p90": float(np.percentile(v, 10))})
-    return pd.DataFrame(rows)
-
-
 def seed_years(daily: pd.DataFrame, days_per_year: float | Mapping[str, float] = 365.0) -> pd.DataFrame:
     """Delivered energy of a year per (design, bump, seed) [kWh/yr].
 
