@@ -19,6 +19,7 @@ import numpy as np
 import pandas as pd
 
 from sbeh_yield.errors import InputError
+from sbeh_yield.inputs.sumotools import open_maybe_gz
 
 
 def _read_net(net_file: str | Path):
@@ -27,7 +28,32 @@ def _read_net(net_file: str | Path):
     path = Path(net_file)
     if not path.is_file():
         raise InputError("file not found", file=path)
-    return sumolib.net.readNet(str(path), withInternal=False)
+    # edges, lanes and the location: no junction internals, connections or signal programs
+    return sumolib.net.readNet(str(path), withInternal=False, withConnections=False, withPrograms=False,
+                               withFoes=False, withPedestrianConnections=False)
+
+
+def located_net(net_file: str | Path):
+    """A sumolib network holding only ``net_file``'s ``<location>`` (its offset and projection),
+    read from the file's head: enough to turn network x/y into lon/lat without reading the edges."""
+    import xml.etree.ElementTree as ET
+
+    import sumolib
+
+    path = Path(net_file)
+    if not path.is_file():
+        raise InputError("file not found", file=path)
+    net = sumolib.net.Net()
+    with open_maybe_gz(path) as f:
+        for _, elem in ET.iterparse(f, events=("start",)):
+            if elem.tag == "location":
+                a = elem.attrib
+                net.setLocation(a.get("netOffset", "0,0"), a.get("convBoundary", ""), a.get("origBoundary", ""),
+                                a.get("projParameter", "!"))
+                break
+            if elem.tag in ("edge", "junction"):
+                break   # no <location> before the network itself: no projection
+    return net
 
 
 def _has_projection(net) -> bool:
@@ -45,8 +71,9 @@ def _lonlat(net, xs, ys, projected: bool) -> tuple[np.ndarray, np.ndarray]:
     return np.array([p[0] for p in pairs], dtype=float), np.array([p[1] for p in pairs], dtype=float)
 
 
-def network_geometry(net_file: str | Path, bumps: pd.DataFrame) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """Bump locations and road polylines of a network.
+def network_geometry(net_file: str | Path, bumps: pd.DataFrame, *, roads: bool = True
+                     ) -> tuple[pd.DataFrame, pd.DataFrame | None]:
+    """Bump locations and road polylines of a network (``roads`` False: the locations only).
 
     Parameters
     ----------
@@ -59,13 +86,19 @@ def network_geometry(net_file: str | Path, bumps: pd.DataFrame) -> tuple[pd.Data
     Returns
     -------
     bump_locations, roads : DataFrame
-        See the module docstring.
+        See the module docstring (``roads`` None when not asked for).
     """
     from sumolib.geomhelper import positionAtShapeOffset
 
     missing = [c for c in ("bump_id", "edge", "pos_m") if c not in bumps.columns]
     if missing:
         raise InputError(f"missing column(s) {', '.join(missing)}", field="bumps")
+    if not roads and {"x_m", "y_m"} <= set(bumps.columns):   # placed by the scenario's loader
+        net = located_net(net_file)
+        xs, ys = bumps["x_m"].to_numpy(dtype=float), bumps["y_m"].to_numpy(dtype=float)
+        lon, lat = _lonlat(net, xs, ys, _has_projection(net))
+        return pd.DataFrame({"bump_id": bumps["bump_id"].astype(str).to_numpy(), "x_m": xs, "y_m": ys,
+                             "lon_deg": lon, "lat_deg": lat}), None
     net = _read_net(net_file)
     projected = _has_projection(net)
     xs, ys = [], []
@@ -78,19 +111,21 @@ def network_geometry(net_file: str | Path, bumps: pd.DataFrame) -> tuple[pd.Data
     lon, lat = _lonlat(net, xs, ys, projected)
     locations = pd.DataFrame({"bump_id": bumps["bump_id"].astype(str).to_numpy(), "x_m": np.array(xs, dtype=float),
                               "y_m": np.array(ys, dtype=float), "lon_deg": lon, "lat_deg": lat})
+    if not roads:
+        return locations, None
     rows = []
     for edge in net.getEdges(withInternal=False):
         for i, (x, y) in enumerate(edge.getShape()):
             rows.append((edge.getID(), i, float(x), float(y)))
-    roads = pd.DataFrame(rows, columns=["road_id", "point", "x_m", "y_m"])
-    roads["lon_deg"], roads["lat_deg"] = _lonlat(net, roads["x_m"], roads["y_m"], projected)
-    return locations, roads
+    polylines = pd.DataFrame(rows, columns=["road_id", "point", "x_m", "y_m"])
+    polylines["lon_deg"], polylines["lat_deg"] = _lonlat(net, polylines["x_m"], polylines["y_m"], projected)
+    return locations, polylines
 
 
 def lonlat_of(net_file: str | Path, xs, ys) -> tuple[np.ndarray, np.ndarray] | None:
     """Longitude and latitude [deg] (WGS 84) of network points ``xs, ys`` [m], or None where the
     network has no projection."""
-    net = _read_net(net_file)
+    net = located_net(net_file)
     if not _has_projection(net):
         return None
     return _lonlat(net, list(xs), list(ys), True)

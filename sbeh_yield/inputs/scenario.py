@@ -115,7 +115,8 @@ class Scenario:
 
     ``bumps`` has one row per bump: ``bump_id, edge, pos_m, lanes`` (the scenario file's text),
     ``design, crossing_speed_kmh, crossing_speed_mps, lane_indexes`` (tuple of ints, resolved),
-    ``edge_length_m, edge_speed_mps``; ``designs`` the designs they name, by that name.
+    ``edge_length_m, edge_speed_mps``, ``x_m, y_m`` (its place in the network's coordinates [m],
+    on lane 0); ``designs`` the designs they name, by that name.
     ``day_types`` (:class:`~sbeh_yield.inputs.daytypes.DayType` by name, in file order),
     ``uncertainty``, ``traffic_factors`` and ``hourly_profile`` are the scenario's tables over
     the bundled defaults (``data/``).
@@ -579,10 +580,13 @@ def _bump_row(r: dict, line: int, path: Path, net, settings, has_edge, has_geo, 
         raise InputError(f"crossing_speed_kmh {speed_kmh:g} is above the speed limit of its lane(s), "
                          f"{limit_mps * 3.6:.1f} km/h", file=path, field=f"{item}, crossing_speed_kmh")
     design = _bump_design(r["design"].strip(), base, path, item)
+    from sumolib.geomhelper import positionAtShapeOffset  # sumolib: loaded with the network
+
+    x_m, y_m = positionAtShapeOffset(edge.getLane(0).getShape(), pos)
     return {"bump_id": bid, "edge": edge_id, "pos_m": pos, "lanes": r["lanes"].strip(),
             "design": design, "crossing_speed_kmh": speed_kmh,
             "crossing_speed_mps": speed_kmh / 3.6, "lane_indexes": lanes,
-            "edge_length_m": length, "edge_speed_mps": edge.getSpeed()}
+            "edge_length_m": length, "edge_speed_mps": edge.getSpeed(), "x_m": float(x_m), "y_m": float(y_m)}
 
 
 def _bump_design(design: str, base: Path, path: Path, item: str) -> str:

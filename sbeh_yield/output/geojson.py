@@ -73,7 +73,7 @@ def write(collection: dict, path: str | Path) -> Path:
 
 def bump_points(headline: pd.DataFrame, bumps: pd.DataFrame, net_file: str | Path) -> pd.DataFrame | None:
     """Each headline row at its bump's lon/lat (``bumps_geojson`` columns), or None without a projection."""
-    loc, _ = network_geometry(net_file, bumps)
+    loc, _ = network_geometry(net_file, bumps, roads=False)
     if not len(loc) or not np.isfinite(loc[["lon_deg", "lat_deg"]].to_numpy(dtype=float)).all():
         return None
     where = loc.merge(bumps[["bump_id", "edge", "pos_m"]].astype({"bump_id": str}), on="bump_id")
