@@ -59,8 +59,41 @@ def _as_flags(err: InputError) -> InputError:
     return err
 
 
+#: Code where an exception raised by a signal handler is lost: Python that C calls back through
+#: ctypes (llvmlite's callbacks while numba compiles or loads a kernel) prints it and goes on, so
+#: a SIGTERM there would be swallowed and the run carry on.
+_CALLBACK_CODE = ("/llvmlite/", "\\llvmlite\\")
+#: Seconds after which a signal that arrived inside such a callback is raised again.
+_RETRY_S = 0.05
+
+
+class Interrupted(KeyboardInterrupt):
+    """A signal ends the run. A subclass, not KeyboardInterrupt itself: CPython marks a
+    KeyboardInterrupt that leaves code a C extension ran (``PyRun_*``) as unhandled and, at exit,
+    kills the process with SIGINT even after the command caught it (exit -2, not 130)."""
+
+
 def _terminate(signum, frame):  # pragma: no cover - exercised by the fault tests in a subprocess
-    raise KeyboardInterrupt
+    """SIGTERM (and SIGINT): :class:`Interrupted` in the main thread, which releases the pool and
+    the temporary folders; inside a ctypes callback it is raised again once out of it (SIGALRM)."""
+    while frame is not None:
+        if any(part in frame.f_code.co_filename for part in _CALLBACK_CODE):
+            signal.signal(signal.SIGALRM, _terminate)
+            signal.setitimer(signal.ITIMER_REAL, _RETRY_S)
+            return
+        frame = frame.f_back
+    raise Interrupted
+
+
+def _handle_signals() -> dict:
+    """Install :func:`_terminate` for SIGTERM, SIGINT and SIGALRM; the handlers it replaced."""
+    return {sig: signal.signal(sig, _terminate) for sig in (signal.SIGTERM, signal.SIGINT, signal.SIGALRM)}
+
+
+def _restore_signals(previous: dict) -> None:
+    signal.setitimer(signal.ITIMER_REAL, 0.0)
+    for sig, handler in previous.items():
+        signal.signal(sig, handler)
 
 
 class _Log(logging.Handler):
@@ -127,7 +160,7 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     in_main = threading.current_thread() is threading.main_thread()
-    previous = signal.signal(signal.SIGTERM, _terminate) if in_main else None  # pools, temp folders released
+    previous = _handle_signals() if in_main else None  # pools, temp folders released
     try:
         lifeline.sweep()  # temporary folders of killed runs
         with _logging(args.verbose, args.quiet):
@@ -150,7 +183,7 @@ def main(argv: list[str] | None = None) -> int:
         return 1
     finally:
         if in_main:
-            signal.signal(signal.SIGTERM, previous)
+            _restore_signals(previous)
 
 
 def command_line() -> None:
