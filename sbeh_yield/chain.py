@@ -169,9 +169,9 @@ class ModelChain:
                              "class_key": ["car"], "axle_index": [0], "time_s": [0.0],
                              "speed_mps": [4.0], "axle_load_kg": [700.0],
                              "axle_model": ["car-front"]})
+        harvested = self.harvest(axle, source="warm-up axle")  # the default tire first (a compile says its name)
         for tire in other_tires:
             self.harvest(axle, source="warm-up axle", tire=tire)
-        harvested = self.harvest(axle, source="warm-up axle")
         harvested.insert(0, "seed", 0)
         self.size(self.budgets(harvested, 0.0, 3600.0, seeds=[0])["hourly"])
 
