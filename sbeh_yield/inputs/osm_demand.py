@@ -44,16 +44,19 @@ class DemandBuild:
 
 
 def sample_counts(net_file: Path, counts: st.StationCounts, stations: pd.DataFrame, folder: Path, classes, *,
-                  seed: int, hours: tuple[int, int], where: Path) -> tuple[sd.SampledDemand, list[str]]:
+                  seed: int, hours: tuple[int, int], where: Path, type_prefix: str = ""
+                  ) -> tuple[sd.SampledDemand, list[str]]:
     """``folder/routes.rou.xml`` and ``folder/vtypes.add.xml``: routes sampled (routeSampler) to the
     counts of the ``hours`` ``[first, end)`` at their resolved ``stations``, and the notes on the
-    counted edges no candidate route of their class passes. ``where``: the file errors name."""
+    counted edges no candidate route of their class passes. ``where``: the file errors name;
+    ``type_prefix``: before each class key in the vType ids."""
     lo, hi = hours
     c = counts.counts[(counts.counts["hour"] >= lo) & (counts.counts["hour"] < hi)]
     targets = rd.count_targets(c, stations)
-    vtypes = sd.write_class_vtypes(sorted(targets["class_key"].unique()), folder / "vtypes.add.xml", classes)
+    vtypes = sd.write_class_vtypes(sorted(targets["class_key"].unique()), folder / "vtypes.add.xml", classes,
+                                   type_prefix)
     res = sd.sample_routes(net_file, targets, folder, seed=seed, begin_s=lo * 3600.0, end_s=hi * 3600.0,
-                           vtypes=vtypes, classes=classes, extract=where, via=True)
+                           vtypes=vtypes, classes=classes, extract=where, via=True, type_prefix=type_prefix)
     notes = [f"{_station_of(stations, e)} (edge {e}, {k}): no candidate route of the class passes it; its counts "
              "cannot be met (an island of the network, or a road the class may not use)" for k, e in res.unreachable]
     return res, notes

@@ -58,11 +58,11 @@ def vclass_of(class_key: str, classes) -> str:
     return vc[0] if vc else "passenger"
 
 
-def write_class_vtypes(keys, path: Path, classes) -> Path:
-    """vTypes named by class key, SUMO's defaults of their vClass, ``sbeh.class`` set."""
+def write_class_vtypes(keys, path: Path, classes, type_prefix: str = "") -> Path:
+    """vTypes named ``<type_prefix><class key>``, SUMO's defaults of their vClass, ``sbeh.class`` set."""
     root = ET.Element("additional")
     for key in keys:
-        vt = ET.SubElement(root, "vType", id=key, vClass=vclass_of(key, classes))
+        vt = ET.SubElement(root, "vType", id=type_prefix + key, vClass=vclass_of(key, classes))
         ET.SubElement(vt, "param", key="sbeh.class", value=key)
     ET.ElementTree(root).write(path, encoding="UTF-8", xml_declaration=True)
     return path
@@ -93,9 +93,10 @@ def _via_router(trips: Path, edges: list[str], net: Path, vtypes: Path, out: Pat
 
 
 def sample_routes(net: Path, targets: pd.DataFrame, folder: Path, *, seed: int, begin_s: float, end_s: float,
-                  vtypes: Path, classes, extract: Path, via: bool) -> SampledDemand:
+                  vtypes: Path, classes, extract: Path, via: bool, type_prefix: str = "") -> SampledDemand:
     """``folder/routes.rou.xml`` meeting ``targets`` (``edge, hour, class_key, count``) over the
-    network ``net`` (anywhere; the tools run in ``folder``).
+    network ``net`` (anywhere; the tools run in ``folder``); the vehicles' types are
+    ``<type_prefix><class key>`` (:func:`write_class_vtypes`).
 
     ``via``: each candidate passes a target edge (a few counted stations); else plain random
     trips over the network (every street has a target).
@@ -117,7 +118,7 @@ def sample_routes(net: Path, targets: pd.DataFrame, folder: Path, *, seed: int, 
                "--duarouter-additional-files", vtypes.name,
                "-b", repr(begin_s), "-e", repr(end_s), "--period", repr(span / n),
                "--seed", str(seed * 100 + i), "--prefix", f"c{key}", "--vclass", vclass_of(key, classes),
-               "--trip-attributes", f'type="{key}"', "--fringe-factor", repr(FRINGE_FACTOR),
+               "--trip-attributes", f'type="{type_prefix}{key}"', "--fringe-factor", repr(FRINGE_FACTOR),
                "--min-distance", repr(MIN_TRIP_DISTANCE_M)]
         jobs[f"randomTrips.py ({key})"] = cmd
         vias[key] = edges
@@ -125,7 +126,7 @@ def sample_routes(net: Path, targets: pd.DataFrame, folder: Path, *, seed: int, 
         sampler[f"routeSampler.py ({key})"] = [
             sys.executable, str(tools / "routeSampler.py"), "-r", f"cand.{key}.rou.xml",
             "-d", f"counts.{key}.xml", "-o", f"sampled.{key}.rou.xml", "--prefix", f"{key}.",
-            "-a", f'type="{key}" departLane="best"', "-s", str(seed * 100 + i)]
+            "-a", f'type="{type_prefix}{key}" departLane="best"', "-s", str(seed * 100 + i)]
     _run_all(jobs, extract, folder)
     if via:  # each random trip through one counted edge in turn, routed by duarouter
         _run_all({f"duarouter ({key})": _via_router(folder / f"cand.{key}.trips.xml", vias[key], net, vtypes,
@@ -138,7 +139,8 @@ def sample_routes(net: Path, targets: pd.DataFrame, folder: Path, *, seed: int, 
         t = targets[(targets["class_key"] == key) & (targets["count"] > 0)]
         unreachable += [(key, e) for e in sorted(set(t["edge"]) - covered)]
     _run_all(sampler, extract, folder)
-    vehicles = _merge([folder / f"sampled.{k}.rou.xml" for k in keys], folder / "routes.rou.xml")
+    per_type = _merge([folder / f"sampled.{k}.rou.xml" for k in keys], folder / "routes.rou.xml")
+    vehicles = {t.removeprefix(type_prefix): n for t, n in per_type.items()}  # by class key
     for pattern in ("cand.*", "sampled.*", "counts.*.xml", "*.alt.xml"):
         for p in list(folder.glob(pattern)):
             p.unlink(missing_ok=True)

@@ -27,7 +27,6 @@ from __future__ import annotations
 
 import dataclasses
 import json
-import xml.etree.ElementTree as ET
 from pathlib import Path
 
 from sbeh_yield import cache
@@ -41,7 +40,7 @@ from sbeh_yield.sumo import cache_root
 from sbeh_yield.traffic.netprep import _sumo_version
 
 #: Bump when the sampling changes, so older entries are not reused.
-VERSION = "1"
+VERSION = "2"
 ROUTES, VTYPES = "routes.rou.xml", "vtypes.add.xml"
 #: The sampled vehicles' vType ids are the class key after this prefix (``counted.rigid_truck``).
 TYPE_PREFIX = "counted."
@@ -70,8 +69,7 @@ def sampled_scenario(scenario, cache_dir: Path | None = None):
 
     def build(tmp: Path) -> dict:
         res, notes = osm_demand.sample_counts(scenario.net_file, spec.counts, spec.stations, tmp, classes, seed=seed,
-                                              hours=hours, where=spec.counts.path)
-        _own_type_ids(tmp / ROUTES, tmp / VTYPES)
+                                              hours=hours, where=spec.counts.path, type_prefix=TYPE_PREFIX)
         return {"vehicles": res.vehicles, "candidates": res.candidates, "notes": notes}
 
     entry = cache.ensure(base / "demand" / sampling_key(scenario, seed, hours, classes), build)
@@ -91,17 +89,6 @@ def sampled_scenario(scenario, cache_dir: Path | None = None):
               for d in scenario.day_types.values() if d.route_files is not None]
     demand = dataclasses.replace(spec, routes=routes, notes=tuple(notes), sampled=sampled)
     return dataclasses.replace(scenario, route_files=(routes,), additional_files=adds, vtypes=types, demand=demand)
-
-
-def _own_type_ids(routes: Path, vtypes: Path) -> None:
-    """vType ids ``<TYPE_PREFIX><class key>`` in both files: the scenario's additional files, which
-    stay, may define a vType named by a class key (``rigid_truck``) already."""
-    for path, tag, attr in ((vtypes, "vType", "id"), (routes, "vehicle", "type")):
-        tree = ET.parse(path)
-        for el in tree.getroot().iter(tag):
-            el.set(attr, TYPE_PREFIX + el.get(attr))
-        ET.indent(tree.getroot(), space="    ")
-        tree.write(path, encoding="UTF-8", xml_declaration=True)
 
 
 def replaced_note(counts_name: str, own: list[str], vehicles: dict[str, int], seed: int, hours) -> str:
