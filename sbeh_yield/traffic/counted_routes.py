@@ -37,7 +37,7 @@ from sbeh_yield.inputs.scenario import read_vtypes
 from sbeh_yield.inputs.stations import SECONDS_PER_HOUR
 from sbeh_yield.inputs.vehicles import check_vtypes, load_vehicle_classes
 from sbeh_yield.sumo import cache_root
-from sbeh_yield.traffic.netprep import _sumo_version
+from sbeh_yield.traffic.netprep import sumo_version
 
 #: Bump when the sampling changes, so older entries are not reused.
 VERSION = "2"
@@ -52,7 +52,7 @@ def sampling_key(scenario, seed: int, hours: tuple[int, int], classes) -> str:
     keys = sorted(spec.counts.counts["class_key"].unique())
     extra = {"v": VERSION, "layout": cache.LAYOUT, "seed": int(seed), "hours": list(hours),
              "stations": spec.stations[["station", "direction", "edge", "bump_id"]].astype(str).to_dict("records"),
-             "vclasses": {k: vclass_of(k, classes) for k in keys}, "sumo": _sumo_version()}
+             "vclasses": {k: vclass_of(k, classes) for k in keys}, "sumo": sumo_version()}
     return digest([scenario.net_file, spec.counts.path], extra, names=False)[:24]
 
 

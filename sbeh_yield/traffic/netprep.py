@@ -166,7 +166,7 @@ def prepare(scenario, cache_dir: Path | None = None) -> Prepared:
     s = scenario.settings
     bump_spec = bumps[["bump_id", "edge", "pos_m", "lane_indexes", "crossing_speed_mps"]]
     extra = {"v": PREP_VERSION, "layout": cache.LAYOUT, "bumps": bump_spec.to_dict("records"),
-             "settings": s.__dict__, "sumo": _sumo_version()}
+             "settings": s.__dict__, "sumo": sumo_version()}
     key = _digest([scenario.net_file], extra)
     base = cache.root(cache_dir) if cache_dir is not None else cache_root()
 
@@ -215,7 +215,8 @@ def prepare(scenario, cache_dir: Path | None = None) -> Prepared:
                            "config_options_dropped": sorted(getattr(scenario, "sumo_ignored", {}))})
 
 
-def _sumo_version() -> str:
+def sumo_version() -> str:
+    """The installed eclipse-sumo wheel's version (part of every cache key built with its tools)."""
     try:
         from importlib.metadata import version
 
